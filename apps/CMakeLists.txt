@@ -20,15 +20,12 @@ add_executable(furrow
   src/main.cpp
   src/commands/pending_command.cpp
   src/commands/dataset_command.cpp
-  src/commands/eval_command.cpp)
+  src/commands/eval_command.cpp
+  src/commands/simulate_command.cpp
+  src/commands/vocab_command.cpp
+  src/commands/pgo_command.cpp)
 target_include_directories(furrow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(furrow PRIVATE furrow_apps furrow_eval CLI11::CLI11)
-if(FURROW_UNREVIEWED)
-  target_sources(furrow PRIVATE src/commands/simulate_command.cpp src/commands/vocab_command.cpp
-                                src/commands/pgo_command.cpp)
-  target_link_libraries(furrow PRIVATE furrow_vocab furrow_backend furrow_sim opencv_features2d
-                                       opencv_imgcodecs)
-else()
-  target_sources(furrow PRIVATE src/commands/unreviewed_commands.cpp)
-endif()
+target_link_libraries(furrow PRIVATE furrow_apps furrow_eval furrow_vocab furrow_backend furrow_sim
+                                     furrow_frontend
+                                     CLI11::CLI11 opencv_features2d opencv_imgcodecs)
 furrow_target_settings(furrow)

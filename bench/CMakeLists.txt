@@ -6,13 +6,10 @@ add_executable(furrow_eval_bench eval_bench.cpp)
 target_link_libraries(furrow_eval_bench PRIVATE furrow_eval furrow_apps)
 furrow_target_settings(furrow_eval_bench)
 
-if(NOT FURROW_UNREVIEWED)
-  return()
-endif()
-
-add_executable(backend_bench backend_bench.cpp)
-target_link_libraries(backend_bench PRIVATE furrow_backend)
-furrow_target_settings(backend_bench)
+# furrow_backend_bench [pose_graphs_dir] [repeats]: time to optimum and peak memory per shared graph.
+add_executable(furrow_backend_bench furrow_backend_bench.cpp)
+target_link_libraries(furrow_backend_bench PRIVATE furrow_backend)
+furrow_target_settings(furrow_backend_bench)
 
 # furrow_vocab_bench: vocabulary load (text, binary), transform and query times (issue 6).
 add_executable(furrow_vocab_bench vocab_bench.cpp)

@@ -1,5 +1,9 @@
+# The modules' config structs are plain header-only data (furrow/<module>/config.hpp); config/
+# needs their headers, not their libraries.
 add_library(furrow_apps_config INTERFACE)
-target_include_directories(furrow_apps_config INTERFACE ${PROJECT_SOURCE_DIR}/apps/include)
+target_include_directories(furrow_apps_config INTERFACE ${PROJECT_SOURCE_DIR}/apps/include
+                                                        ${PROJECT_SOURCE_DIR}/frontend/include
+                                                        ${PROJECT_SOURCE_DIR}/backend/include)
 
 if(TARGET yaml-cpp::yaml-cpp)
   set(FURROW_YAML_TARGET yaml-cpp::yaml-cpp)

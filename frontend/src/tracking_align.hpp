@@ -1,7 +1,7 @@
 // Sub-pixel patch alignment for tracking: where does the patch around a keyframe pixel appear
 // in the current image (or the left patch in the right image)? Inverse-compositional
-// Lucas-Kanade on a translation or an affine warp, with the patches normalised for brightness
-// offset and gain, started from a match or a projection.
+// Lucas-Kanade on a translation, an affine warp or a homography, with the patches normalised
+// for brightness offset and gain, started from a match or a projection.
 #pragma once
 
 #include <Eigen/Core>
@@ -10,14 +10,22 @@
 
 namespace furrow::frontend::internal {
 
+enum class WarpModel {
+  kHorizontal,   ///< translation along the row (a rectified stereo pair)
+  kTranslation,  ///< 2 parameters
+  kAffine,       ///< 6 parameters
+  kHomography,   ///< 8 parameters: a planar patch seen from two views, without the bias an
+                 ///< affine fit has when the image motion varies quadratically (ground plane)
+};
+
 struct AlignOptions {
-  int half_window = 5;         ///< patch half size, pixels (patch is 2 h + 1 square)
-  int iterations = 10;         ///< Lucas-Kanade iterations at most
-  double min_ncc = 0.8;        ///< normalised cross-correlation the aligned patch must reach
-  double max_shift = 2.0;      ///< allowed distance from the start, pixels
-  bool horizontal = false;     ///< translation along the row only (a rectified stereo pair)
-  bool affine = false;         ///< estimate a full affine warp (else a translation)
+  int half_window = 5;     ///< patch half size, pixels (patch is 2 h + 1 square)
+  int iterations = 10;     ///< Lucas-Kanade iterations at most
+  double min_ncc = 0.8;    ///< normalised cross-correlation the aligned patch must reach
+  double max_shift = 2.0;  ///< allowed distance of the centre from the start, pixels
+  WarpModel model = WarpModel::kTranslation;
   double initial_scale = 1.0;  ///< starting scale of the warp (predicted zoom)
+  bool remove_ramp = false;    ///< also ignore a linear brightness gradient across the patch
 };
 
 /// Position in `cur` (8-bit gray) of the patch of `ref` centred at ref_uv, searched from

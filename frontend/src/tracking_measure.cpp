@@ -20,8 +20,9 @@ AlignOptions TemporalOptions(const TrackingConfig& tracking, double scale, doubl
   options.half_window = tracking.align_half_window_px;
   options.min_ncc = tracking.align_min_ncc;
   options.max_shift = max_shift;
-  options.affine = true;
+  options.model = tracking.align_homography ? WarpModel::kHomography : WarpModel::kAffine;
   options.initial_scale = scale;
+  options.remove_ramp = tracking.align_remove_ramp;
   return options;
 }
 
@@ -30,7 +31,8 @@ AlignOptions StereoOptions(const TrackingConfig& tracking) {
   options.half_window = tracking.stereo_half_window_px;
   options.min_ncc = tracking.align_min_ncc;
   options.max_shift = tracking.align_max_shift_px;
-  options.horizontal = true;
+  options.model = WarpModel::kHorizontal;
+  options.remove_ramp = tracking.align_remove_ramp;
   return options;
 }
 

@@ -1,6 +1,7 @@
 furrow_test(furrow_frontend_tests
   SOURCES
     keyframe_test.cpp
+    odometry_align_test.cpp
     odometry_test.cpp
     orb_extractor_test.cpp
     orb_opencv_test.cpp

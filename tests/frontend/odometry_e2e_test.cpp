@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include "furrow/apps/dataset.hpp"
 #include "furrow/eval/kitti_drift.hpp"
@@ -97,15 +98,6 @@ SimRun RunSimulator(sim::Scenario scenario, double scale) {
   return run;
 }
 
-/// One run per (scenario, scale), shared by the tests that look at it.
-const SimRun& CachedRun(sim::Scenario scenario, double scale) {
-  static std::map<std::pair<int, double>, SimRun> runs;
-  const std::pair<int, double> key{static_cast<int>(scenario), scale};
-  auto it = runs.find(key);
-  if (it == runs.end()) it = runs.emplace(key, RunSimulator(scenario, scale)).first;
-  return it->second;
-}
-
 eval::KittiDrift Drift(const SimRun& run, const std::string& name) {
   const eval::KittiDrift drift = eval::ComputeKittiDrift(run.truth, run.estimate);
   std::cout << "[ sim ] " << name << ": " << run.truth.size() << " frames, " << run.keyframes
@@ -115,32 +107,19 @@ eval::KittiDrift Drift(const SimRun& run, const std::string& name) {
   return drift;
 }
 
-void ExpectAccurate(const SimRun& run, const std::string& name) {
-  ASSERT_EQ(run.lost, 0) << name << ": tracking was lost";
-  ASSERT_EQ(run.estimate.size(), run.truth.size());
+/// No loss, one pose per frame, drift under the targets; returns the drift.
+std::optional<eval::KittiDrift> ExpectAccurate(const SimRun& run, const std::string& name) {
+  EXPECT_EQ(run.lost, 0) << name << ": tracking was lost";
+  EXPECT_EQ(run.estimate.size(), run.truth.size()) << name;
+  if (run.lost > 0 || run.estimate.size() != run.truth.size()) return std::nullopt;
   const eval::KittiDrift drift = Drift(run, name);
-  ASSERT_GT(drift.segments, 0u);
+  EXPECT_GT(drift.segments, 0u) << name;
   EXPECT_LT(drift.t_err_pct, 1.0) << name;
   EXPECT_LT(drift.r_err_deg_per_100m, 0.5) << name;
+  return drift;
 }
 
-TEST(OdometrySim, FieldAtHalfScaleDriftsLessThanOnePercent) {
-  ExpectAccurate(CachedRun(sim::Scenario::kField, 0.5), "field, scale 0.5");
-}
-
-TEST(OdometrySim, DistinctiveDoesAtLeastAsWellAsTheField) {
-  const SimRun& field = CachedRun(sim::Scenario::kField, 0.5);
-  const SimRun& distinctive = CachedRun(sim::Scenario::kDistinctive, 0.5);
-  ExpectAccurate(distinctive, "distinctive, scale 0.5");
-  if (field.lost > 0 || distinctive.lost > 0) return;
-  const eval::KittiDrift a = eval::ComputeKittiDrift(field.truth, field.estimate);
-  const eval::KittiDrift b = eval::ComputeKittiDrift(distinctive.truth, distinctive.estimate);
-  // "At least as good" within a margin for the randomness of two different worlds.
-  EXPECT_LT(b.t_err_pct, std::max(1.0, 1.25 * a.t_err_pct));
-}
-
-TEST(OdometrySim, OdometryEdgeInformationIsConsistentWithTheErrors) {
-  const SimRun& run = CachedRun(sim::Scenario::kField, 0.5);
+void ExpectConsistentInformation(const SimRun& run) {
   ASSERT_GT(run.nees.size(), 50u);
   double sum = 0.0;
   for (const double n : run.nees)
@@ -154,8 +133,19 @@ TEST(OdometrySim, OdometryEdgeInformationIsConsistentWithTheErrors) {
   EXPECT_LT(mean, 15.0);
 }
 
-TEST(OdometrySim, FieldAtFullScale) {
-  ExpectAccurate(CachedRun(sim::Scenario::kField, 1.0), "field, scale 1.0");
+// Each test is its own process (gtest_discover_tests), so one test holds every check of the
+// runs it renders: the default field and the distinctive control at scale 0.5 (a few minutes).
+// Full scale (1024x544) is run by bench/odometry_run (see bench/README.md).
+TEST(OdometrySim, FieldAtHalfScaleDriftsLessThanOnePercentAndDistinctiveAsWell) {
+  const SimRun field = RunSimulator(sim::Scenario::kField, 0.5);
+  const std::optional<eval::KittiDrift> a = ExpectAccurate(field, "field, scale 0.5");
+  ExpectConsistentInformation(field);
+  const SimRun distinctive = RunSimulator(sim::Scenario::kDistinctive, 0.5);
+  const std::optional<eval::KittiDrift> b = ExpectAccurate(distinctive, "distinctive, scale 0.5");
+  // "At least as good" within a margin for the randomness of two different worlds.
+  if (a && b) {
+    EXPECT_LT(b->t_err_pct, std::max(1.0, 1.25 * a->t_err_pct));
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "commands/commands.hpp"
 #include "furrow/apps/dataset.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/frontend/features.hpp"
 #include "furrow/vocab/vocab.hpp"
 
 namespace furrow::apps::cli {
@@ -27,16 +28,25 @@ namespace fs = std::filesystem;
 using vocab::Descriptors;
 using Clock = std::chrono::steady_clock;
 
-/// Turns a gray image into descriptors. OpenCV's ORB until furrow's own extractor lands.
+/// Turns a gray image into descriptors.
 using Extractor = std::function<Descriptors(const cv::Mat& gray)>;
 
-Extractor OrbExtractor(int max_features) {
-  return [max_features](const cv::Mat& gray) {
-    cv::Ptr<cv::ORB> orb = cv::ORB::create(max_features);
-    std::vector<cv::KeyPoint> keys;
-    cv::Mat desc;
-    orb->detectAndCompute(gray, cv::noArray(), keys, desc);
-    return vocab::DescriptorsFromMat(desc);
+/// furrow's ORB extractor (frontend/, the features the loop detector will look up), or OpenCV's
+/// cv::ORB with `opencv` (for vocabularies meant for other systems).
+Extractor OrbExtractor(int max_features, const std::string& which) {
+  if (which == "opencv") {
+    return [max_features](const cv::Mat& gray) {
+      cv::Ptr<cv::ORB> orb = cv::ORB::create(max_features);
+      std::vector<cv::KeyPoint> keys;
+      cv::Mat desc;
+      orb->detectAndCompute(gray, cv::noArray(), keys, desc);
+      return vocab::DescriptorsFromMat(desc);
+    };
+  }
+  frontend::OrbConfig config;
+  config.features = max_features;
+  return [config](const cv::Mat& gray) {
+    return vocab::DescriptorsFromMat(frontend::ExtractOrb(gray, config).descriptors);
   };
 }
 
@@ -191,6 +201,7 @@ struct TrainArgs {
   std::string weighting = "tf-idf", scoring = "l1", seeding = "kmeans++";
   std::size_t max_images = 500;
   int max_features = 2000;
+  std::string extractor = "furrow";
   std::uint64_t seed = 1;
 };
 
@@ -209,7 +220,7 @@ int RunTrain(TrainArgs a) {
                           : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const auto t0 = Clock::now();
   const std::vector<Descriptors> images =
-      Extract(a.inputs, a.max_images, OrbExtractor(a.max_features), threads);
+      Extract(a.inputs, a.max_images, OrbExtractor(a.max_features, a.extractor), threads);
   std::size_t features = 0;
   for (const Descriptors& d : images)
     features += d.size();
@@ -264,6 +275,7 @@ struct InfoArgs {
   std::string vocabulary, log, from;
   std::size_t max_images = 200;
   int max_features = 2000;
+  std::string extractor = "furrow";
 };
 
 void PrintStructure(const vocab::Vocabulary& voc) {
@@ -284,7 +296,7 @@ void PrintStructure(const vocab::Vocabulary& voc) {
 void PrintUsage(const vocab::Vocabulary& voc, const InfoArgs& a) {
   const int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const vocab::WordUsage u = vocab::ComputeWordUsage(
-      voc, Extract({a.log}, a.max_images, OrbExtractor(a.max_features), threads));
+      voc, Extract({a.log}, a.max_images, OrbExtractor(a.max_features, a.extractor), threads));
   const double n = static_cast<double>(std::max<std::size_t>(1, u.images));
   std::printf("log          %s: %zu images, %.0f features/image\n", a.log.c_str(), u.images,
               static_cast<double>(u.features) / n);
@@ -332,6 +344,10 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
   t->add_option("--max-features", train->max_features, "ORB features per image")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  t->add_option("--extractor", train->extractor,
+                "ORB extractor: furrow (the frontend's, what the loop detector sees) or opencv")
+      ->check(CLI::IsMember({"furrow", "opencv"}))
+      ->capture_default_str();
   t->add_option("--seed", train->seed, "Random seed (same seed and input, same vocabulary)")
       ->capture_default_str();
   t->add_option("--threads", train->training.threads,
@@ -367,6 +383,10 @@ void AddInfo(CLI::App* sub, const std::shared_ptr<InfoArgs>& info,
   i->add_option("--log", info->log, "A log or image folder to compute word-usage statistics on");
   i->add_option("--max-images", info->max_images, "Images of --log used")->capture_default_str();
   i->add_option("--max-features", info->max_features, "ORB features per image")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  i->add_option("--extractor", info->extractor, "ORB extractor: furrow or opencv")
+      ->check(CLI::IsMember({"furrow", "opencv"}))
       ->capture_default_str();
   i->callback([which] { *which = "info"; });
 }

@@ -3,11 +3,15 @@
 #pragma once
 
 #include "furrow/apps/config.hpp"
+#include "furrow/backend/config.hpp"
+#include "furrow/frontend/config.hpp"
 
 namespace furrow::config {
 
 struct FurrowConfig {
-  apps::DatasetConfig dataset;  ///< section `dataset`
+  apps::DatasetConfig dataset;        ///< section `dataset`
+  frontend::FrontendConfig frontend;  ///< section `frontend` (orb, stereo, tracking, keyframe)
+  backend::BackendConfig backend;     ///< section `backend`
 };
 
 }  // namespace furrow::config

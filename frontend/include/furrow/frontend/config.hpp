@@ -36,23 +36,25 @@ struct TrackingConfig {
   double ransac_confidence = 0.999;  ///< PnP RANSAC confidence, 0..1
   bool subpixel_alignment = true;    ///< align each match's patch to the keyframe image (KLT)
   bool track_all_points = true;      ///< then align every keyframe point projected with the pose
+  bool align_remove_ramp = true;     ///< alignment ignores linear brightness gradients (haze)
+  bool align_homography = true;      ///< keyframe-to-frame warp: homography (else affine)
   int align_half_window_px = 6;      ///< frame-to-keyframe alignment patch half size, pixels
   int stereo_half_window_px = 5;     ///< left-to-right alignment patch half size, pixels
   double align_min_ncc = 0.8;        ///< aligned patches must correlate at least this much
   double align_max_shift_px = 2.0;   ///< alignment may move a match this far (x scale^octave)
-  double align_sigma_px = 0.15;      ///< std. dev. of an aligned position, pixels
+  double align_sigma_px = 0.3;       ///< std. dev. of an aligned position, pixels
   double pixel_sigma_px = 1.0;  ///< std. dev. of a keypoint position at octave 0 (x scale^octave)
-  double disparity_sigma_px = 0.15;  ///< std. dev. of an aligned stereo disparity, pixels
-  double outlier_chi2 = 7.815;       ///< chi-square (3 DoF, 95 %) above which a match is an outlier
-  double huber_delta = 2.796;        ///< Huber threshold on the whitened residual norm (sqrt(chi2))
-  int refine_rounds = 4;             ///< outlier classification rounds of the refinement
-  int refine_iterations = 10;        ///< Gauss-Newton iterations per round
-  bool point_covariance = true;      ///< include the keyframe points' stereo uncertainty
-  int min_pnp_inliers = 15;          ///< first pose (PnP and refinement) needs this many inliers
-  double predicted_shift_px = 6.0;   ///< alignment range when tracking from the prediction alone
-  int min_inliers = 30;              ///< fewer inliers after refinement: tracking lost
-  int min_init_points = 80;          ///< stereo points a frame needs to start a segment
-  double max_speed_mps = 30.0;       ///< refinement jumping faster than this: tracking lost, m/s
+  double disparity_sigma_px = 0.3;  ///< std. dev. of an aligned stereo disparity, pixels
+  double outlier_chi2 = 7.815;      ///< chi-square (3 DoF, 95 %) above which a match is an outlier
+  double huber_delta = 2.796;       ///< Huber threshold on the whitened residual norm (sqrt(chi2))
+  int refine_rounds = 4;            ///< outlier classification rounds of the refinement
+  int refine_iterations = 10;       ///< Gauss-Newton iterations per round
+  bool point_covariance = true;     ///< include the keyframe points' stereo uncertainty
+  int min_pnp_inliers = 15;         ///< first pose (PnP and refinement) needs this many inliers
+  double predicted_shift_px = 6.0;  ///< alignment range when tracking from the prediction alone
+  int min_inliers = 30;             ///< fewer inliers after refinement: tracking lost
+  int min_init_points = 80;         ///< stereo points a frame needs to start a segment
+  double max_speed_mps = 30.0;      ///< refinement jumping faster than this: tracking lost, m/s
 };
 
 /// Keyframe selection (ALGORITHM.md section 7), on the pose relative to the last keyframe.

@@ -2,7 +2,7 @@
 // one core (Ceres num_threads = 1, CHOLMOD's OpenMP limited to one thread), rejection off (the
 // benchmark graphs have no outliers). Each graph runs in its own child process, so that its peak
 // memory is its own. Run from the project root:
-//   build/bench/backend_bench [pose_graphs_dir] [repeats]
+//   build/bench/furrow_backend_bench [pose_graphs_dir] [repeats]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -120,7 +120,7 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "../shared/data/pose_graphs";
   const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
   std::printf(
-      "backend_bench: %s, median of %d runs, 1 thread (OMP_THREAD_LIMIT=%s), chordal "
+      "furrow_backend_bench: %s, median of %d runs, 1 thread (OMP_THREAD_LIMIT=%s), chordal "
       "init, LM + CHOLMOD; opt_s = wall time of Optimize (init + solve), cpu_s its CPU "
       "time\n",
       dir.c_str(), repeats, std::getenv("OMP_THREAD_LIMIT"));
