@@ -3,9 +3,6 @@ project(furrow VERSION 0.1.0 LANGUAGES CXX)
 
 option(FURROW_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(FURROW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# Modules whose issues are still open (loop #8): their code may be in the tree but is not yet
-# part of the default build or the test suite. ON builds them and their tests.
-option(FURROW_UNREVIEWED "Also build the modules whose issues are still open" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,12 +30,8 @@ add_subdirectory(eval)
 add_subdirectory(sim)
 add_subdirectory(frontend)
 add_subdirectory(vocab)
+add_subdirectory(loop)
 add_subdirectory(backend)
-if(FURROW_UNREVIEWED)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/loop/CMakeLists.txt)
-    add_subdirectory(loop)
-  endif()
-endif()
 add_subdirectory(apps)
 add_subdirectory(bench)
 

@@ -3,6 +3,7 @@
 add_library(furrow_apps_config INTERFACE)
 target_include_directories(furrow_apps_config INTERFACE ${PROJECT_SOURCE_DIR}/apps/include
                                                         ${PROJECT_SOURCE_DIR}/frontend/include
+                                                        ${PROJECT_SOURCE_DIR}/loop/include
                                                         ${PROJECT_SOURCE_DIR}/backend/include)
 
 if(TARGET yaml-cpp::yaml-cpp)

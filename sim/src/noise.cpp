@@ -2,10 +2,14 @@
 
 namespace furrow::sim {
 
-NoiseTable::NoiseTable(std::uint64_t seed) : v_(std::size_t{1} << (2 * kBits)) {
+NoiseTable::NoiseTable(std::uint64_t seed)
+    : v_(static_cast<std::size_t>(kStride) * static_cast<std::size_t>(kStride)) {
   const auto s = static_cast<std::uint32_t>(seed ^ (seed >> 32));
-  for (std::size_t i = 0; i < v_.size(); ++i) {
-    v_[i] = 2.0f * Unit(Hash(s, static_cast<std::int32_t>(i), 0x51ab)) - 1.0f;
+  for (int j = 0; j < kStride; ++j) {
+    for (int i = 0; i < kStride; ++i) {
+      const int cell = ((j & kMask) << kBits) + (i & kMask);  // lattice point (i, j) mod 256
+      v_[static_cast<std::size_t>(j * kStride + i)] = 2.0f * Unit(Hash(s, cell, 0x51ab)) - 1.0f;
+    }
   }
 }
 

@@ -96,7 +96,8 @@ inline constexpr OctaveFrame kOctaves[8] = {
     {-0.6536f, -0.7568f, 97.2f, 117.8f}, {0.7539f, 0.6570f, 181.4f, 251.6f},
 };
 
-/// A seeded 256 x 256 table of lattice values for value noise (256 KB, shared read-only).
+/// A seeded 256 x 256 table of lattice values for value noise (shared read-only), stored with
+/// row and column 0 repeated after the last so that a cell's four corners need no wrapping.
 class NoiseTable {
  public:
   explicit NoiseTable(std::uint64_t seed);
@@ -105,9 +106,8 @@ class NoiseTable {
   float Value(float x, float y) const {
     const int ix = FloorInt(x), iy = FloorInt(y);
     const float sx = Smooth(x - static_cast<float>(ix)), sy = Smooth(y - static_cast<float>(iy));
-    const int x0 = ix & kMask, x1 = (ix + 1) & kMask;
-    const int y0 = (iy & kMask) << kBits, y1 = ((iy + 1) & kMask) << kBits;
-    const float a = v_[y0 + x0], b = v_[y0 + x1], c = v_[y1 + x0], d = v_[y1 + x1];
+    const float* p = &v_[static_cast<std::size_t>((iy & kMask) * kStride + (ix & kMask))];
+    const float a = p[0], b = p[1], c = p[kStride], d = p[kStride + 1];
     return a + (b - a) * sx + (c - a) * sy + (a - b - c + d) * sx * sy;
   }
 
@@ -158,6 +158,7 @@ class NoiseTable {
  private:
   static constexpr int kBits = 8;
   static constexpr int kMask = (1 << kBits) - 1;
+  static constexpr int kStride = (1 << kBits) + 1;  ///< row length of v_
   std::vector<float> v_;
 };
 

@@ -227,6 +227,14 @@ void FinishPrimitive(Primitive* p) {
   p->sphere_c = p->c + TransposeTimes(p->M, 0.5f * (lo_l + hi_l));
   const Vec3 half_diag = 0.5f * (hi_l - lo_l);
   p->sphere_r2 = Dot(half_diag, half_diag);
+  // Round shapes have tighter spheres than their boxes (0.1 % margin for rounding): fewer rays
+  // reach the exact intersection test.
+  if (p->shape == Shape::kEllipsoid) {
+    const float r = 1.001f * std::max({h.x, h.y, h.z});
+    p->sphere_r2 = std::min(p->sphere_r2, r * r);
+  } else if (p->shape == Shape::kCylinder) {
+    p->sphere_r2 = std::min(p->sphere_r2, 1.002f * (h.x * h.x + h.z * h.z));
+  }
 }
 
 }  // namespace furrow::sim

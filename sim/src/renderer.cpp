@@ -29,8 +29,8 @@ float ShadeGround(const World& w, const View& v, Vec3 d, float t) {
   if (dist > kGroundFar) return Haze(0.4f, dist);
   const Vec3 p = v.o + t * d;
   // Pixel footprint on the ground: the derivatives of the hit point along u and v.
-  const Vec3 du = (1.0f / v.fx) * v.rx, dv = (1.0f / v.fy) * v.ry;
-  const Vec3 pu = t * (du - (du.z / d.z) * d), pv = t * (dv - (dv.z / d.z) * d);
+  const float inv_dz = 1.0f / d.z;
+  const Vec3 pu = t * (v.du - (v.du.z * inv_dz) * d), pv = t * (v.dv - (v.dv.z * inv_dz) * d);
   const float lu = Norm(pu), lv = Norm(pv);
   const Vec3 major = lv > lu ? pv : pu;
   const Footprint f{std::abs(pu.x) + std::abs(pv.x),
@@ -68,14 +68,14 @@ Sample Trace(const World& w, const View& v, float u, float y) {
     if (!e->Covers(u, y) || !MayHit(e->to_sphere, e->to_sphere2, g.sphere_r2, d, inv_dd)) continue;
     for (std::uint32_t i = g.begin; i < g.end; ++i) {
       const ObjectInView& ov = v.objects[i];
-      const Primitive& p = w.objects[i];
-      if (ov.Covers(u, y) && MayHit(ov.to_sphere, ov.to_sphere2, p.sphere_r2, d, inv_dd) &&
-          IntersectLocal(p, w.noise, ov.o_l, d, 1e-3f, t_best, 1.0f / v.fx, &h)) {
+      if (ov.z_min < t_best && ov.Covers(u, y) &&
+          MayHit(ov.to_sphere, ov.to_sphere2, ov.sphere_r2, d, inv_dd) &&
+          IntersectLocal(w.objects[i], w.noise, ov.o_l, d, 1e-3f, t_best, v.inv_fx, &h)) {
         t_best = h.t, id = i, hit = h;
       }
     }
   }
-  if (id == kSky) return {SkyRadiance(w, Normalized(d), 1.0f / v.fx), 0.0f, id};
+  if (id == kSky) return {SkyRadiance(w, Normalized(d), v.inv_fx), 0.0f, id};
   if (id == kGround) return {ShadeGround(w, v, d, t_best), t_best, id};
   return {ShadeObject(w, v, w.objects[id], d, hit), t_best, id};
 }
@@ -98,47 +98,58 @@ void ForRows(int height, int threads, const RowFn& row) {
     t.join();
 }
 
-/// What pass one leaves per pixel: radiance, depth and the id of the surface seen.
-struct Passes {
-  cv::Mat radiance, depth;
-  std::vector<std::uint32_t> ids;
-};
-
 /// Pass one: one ray through every pixel centre.
-void TraceAll(const World& world, const View& view, int threads, Passes* out) {
+void TraceAll(const World& world, const View& view, int threads, cv::Mat* depth,
+              RenderBuffers* out) {
   const int W = view.width, H = view.height;
   out->radiance.create(H, W, CV_32FC1);
-  out->depth.create(H, W, CV_32FC1);
-  out->ids.resize(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
+  out->ids.create(H, W, CV_32SC1);
+  if (depth) depth->create(H, W, CV_32FC1);
   ForRows(H, threads, [&](int y) {
     float* rad = out->radiance.ptr<float>(y);
-    float* z = out->depth.ptr<float>(y);
-    std::uint32_t* id = &out->ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(W)];
+    float* z = depth ? depth->ptr<float>(y) : nullptr;
+    auto* id = out->ids.ptr<std::uint32_t>(y);
     for (int x = 0; x < W; ++x) {
       const Sample s = Trace(world, view, static_cast<float>(x), static_cast<float>(y));
-      rad[x] = s.radiance, z[x] = s.depth, id[x] = s.id;
+      rad[x] = s.radiance, id[x] = s.id;
+      if (z) z[x] = s.depth;
     }
   });
 }
 
-/// Pass two, on visible silhouettes (a neighbour sees another surface at least kEdgeStep
-/// brighter or darker): the average of four rotated-grid sub-samples. Reads pass one only.
-cv::Mat Antialias(const World& world, const View& view, int threads, const Passes& first) {
-  static constexpr float kSub[4][2] = {
-      {-0.125f, -0.375f}, {0.375f, -0.125f}, {0.125f, 0.375f}, {-0.375f, 0.125f}};
-  const int W = view.width, H = view.height;
-  cv::Mat out = first.radiance.clone();
+/// Pixels on visible silhouettes: a neighbour sees another surface at least kEdgeStep brighter
+/// or darker. Reads pass one only; 1 = edge.
+void Silhouettes(int threads, RenderBuffers* b) {
+  const cv::Mat &first_ids = b->ids, &first_radiance = b->radiance;
+  const int W = first_radiance.cols, H = first_radiance.rows;
+  cv::Mat& edges = b->edges;
+  edges.create(H, W, CV_8UC1);
   ForRows(H, threads, [&](int y) {
-    const std::uint32_t* id = &first.ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(W)];
-    const float* r = first.radiance.ptr<float>(y);
-    float* rad = out.ptr<float>(y);
+    const auto* id = first_ids.ptr<std::uint32_t>(y);
+    const float* r = first_radiance.ptr<float>(y);
+    std::uint8_t* e = edges.ptr<std::uint8_t>(y);
     auto differs = [&](int x, std::ptrdiff_t dx) {
       return id[x + dx] != id[x] && std::abs(r[x + dx] - r[x]) > kEdgeStep;
     };
     for (int x = 0; x < W; ++x) {
       const bool edge = (x > 0 && differs(x, -1)) || (x + 1 < W && differs(x, 1)) ||
                         (y > 0 && differs(x, -W)) || (y + 1 < H && differs(x, W));
-      if (!edge) continue;
+      e[x] = edge ? 1 : 0;
+    }
+  });
+}
+
+/// Pass two, on the silhouette pixels: the average of four rotated-grid sub-samples, written
+/// over pass one's radiance (the silhouettes were found before any pixel changed).
+void Antialias(const World& world, const View& view, int threads, const cv::Mat& edges,
+               cv::Mat* radiance) {
+  static constexpr float kSub[4][2] = {
+      {-0.125f, -0.375f}, {0.375f, -0.125f}, {0.125f, 0.375f}, {-0.375f, 0.125f}};
+  ForRows(view.height, threads, [&](int y) {
+    const std::uint8_t* e = edges.ptr<std::uint8_t>(y);
+    float* rad = radiance->ptr<float>(y);
+    for (int x = 0; x < view.width; ++x) {
+      if (!e[x]) continue;
       float sum = 0.0f;
       for (const auto& s : kSub) {
         sum +=
@@ -147,19 +158,16 @@ cv::Mat Antialias(const World& world, const View& view, int threads, const Passe
       rad[x] = 0.25f * sum;
     }
   });
-  return out;
 }
 
 /// 0 sky, 1 ground, 2 object.
-cv::Mat SurfaceClasses(const std::vector<std::uint32_t>& ids, int W, int H) {
-  cv::Mat out(H, W, CV_8UC1);
-  for (int y = 0; y < H; ++y) {
+cv::Mat SurfaceClasses(const cv::Mat& ids) {
+  cv::Mat out(ids.size(), CV_8UC1);
+  for (int y = 0; y < ids.rows; ++y) {
+    const auto* id = ids.ptr<std::uint32_t>(y);
     std::uint8_t* row = out.ptr<std::uint8_t>(y);
-    for (int x = 0; x < W; ++x) {
-      const std::uint32_t i = ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) +
-                                  static_cast<std::size_t>(x)];
-      row[x] = i == kSky ? 0 : (i == kGround ? 1 : 2);
-    }
+    for (int x = 0; x < ids.cols; ++x)
+      row[x] = id[x] == kSky ? 0 : (id[x] == kGround ? 1 : 2);
   }
   return out;
 }
@@ -169,14 +177,13 @@ cv::Mat SurfaceClasses(const std::vector<std::uint32_t>& ids, int W, int H) {
 Renderer::Renderer(const World& world, const StereoCamera& camera, int threads)
     : world_(world), camera_(camera), threads_(std::max(1, threads)) {}
 
-void Renderer::Render(const Pose& T_w_c, cv::Mat* radiance, cv::Mat* depth,
+void Renderer::Render(const Pose& T_w_c, RenderBuffers* buffers, cv::Mat* depth,
                       cv::Mat* surface) const {
   const View view = MakeView(world_, camera_, T_w_c);
-  Passes first;
-  TraceAll(world_, view, threads_, &first);
-  *radiance = Antialias(world_, view, threads_, first);
-  if (depth) *depth = first.depth;
-  if (surface) *surface = SurfaceClasses(first.ids, view.width, view.height);
+  TraceAll(world_, view, threads_, depth, buffers);
+  Silhouettes(threads_, buffers);
+  Antialias(world_, view, threads_, buffers->edges, &buffers->radiance);
+  if (surface) *surface = SurfaceClasses(buffers->ids);
 }
 
 }  // namespace furrow::sim

@@ -13,14 +13,22 @@
 
 namespace furrow::sim {
 
+/// The working images of one render, reusable from call to call (fresh ones each frame cost
+/// page faults): pass-one radiance (CV_32FC1, antialiased in place) and surface ids (CV_32SC1),
+/// and the silhouette mask (CV_8UC1).
+struct RenderBuffers {
+  cv::Mat radiance, ids, edges;
+};
+
 class Renderer {
  public:
   /// `world` must outlive the renderer. threads >= 1.
   Renderer(const World& world, const StereoCamera& camera, int threads);
 
-  /// Radiance (CV_32FC1, about [0, 1]) seen by a camera at T_w_c; when not null, depth
-  /// (CV_32FC1, Z in metres, 0 for sky) and surface (CV_8UC1: 0 sky, 1 ground, 2 object).
-  void Render(const Pose& T_w_c, cv::Mat* radiance, cv::Mat* depth, cv::Mat* surface) const;
+  /// Radiance (CV_32FC1, about [0, 1]) seen by a camera at T_w_c, left in buffers->radiance
+  /// until the next call with those buffers; when not null, depth (CV_32FC1, Z in metres, 0 for
+  /// sky) and surface (CV_8UC1: 0 sky, 1 ground, 2 object).
+  void Render(const Pose& T_w_c, RenderBuffers* buffers, cv::Mat* depth, cv::Mat* surface) const;
 
  private:
   const World& world_;

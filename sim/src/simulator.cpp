@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
 #include <thread>
 
 #include "furrow/core/errors.hpp"
@@ -80,6 +81,9 @@ struct Simulator::Impl {
   PathPlan plan;
   Trajectory ground_truth;
   Renderer renderer;
+  /// Reused by one Render call at a time; concurrent calls use their own.
+  std::mutex buffers_mutex;
+  RenderBuffers buffers;
 };
 
 Scenario ParseScenario(const std::string& name) {
@@ -147,15 +151,17 @@ SimFrame Simulator::Render(std::size_t index) const {
   f.stereo.index = index;
   f.stereo.t_s = m.ground_truth[index].t_s;
   const Pose T_c_r(Eigen::Quaterniond::Identity(), Eigen::Vector3d(m.camera.baseline_m, 0, 0));
-  cv::Mat left, right;
-  m.renderer.Render(f.T_w_c, &left, &f.depth, &f.surface);
-  m.renderer.Render(f.T_w_c * T_c_r, &right, nullptr, nullptr);
   const auto i = static_cast<std::int32_t>(index);
   const auto gain = static_cast<float>(
       std::exp(m.config.exposure_jitter * Gaussian(Hash(m.world.seed, i, 0x6a17))));
   const auto sigma = static_cast<float>(m.config.noise_sigma);
-  f.stereo.left = Expose(left, gain, sigma, Hash(m.world.seed, i, 0x4c));
-  f.stereo.right = Expose(right, gain, sigma, Hash(m.world.seed, i, 0x52));
+  std::unique_lock<std::mutex> lock(impl_->buffers_mutex, std::try_to_lock);
+  RenderBuffers own;
+  RenderBuffers* b = lock.owns_lock() ? &impl_->buffers : &own;
+  m.renderer.Render(f.T_w_c, b, &f.depth, &f.surface);
+  f.stereo.left = Expose(b->radiance, gain, sigma, Hash(m.world.seed, i, 0x4c));
+  m.renderer.Render(f.T_w_c * T_c_r, b, nullptr, nullptr);
+  f.stereo.right = Expose(b->radiance, gain, sigma, Hash(m.world.seed, i, 0x52));
   return f;
 }
 

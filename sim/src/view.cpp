@@ -65,9 +65,11 @@ void CacheObjects(const World& world, View* v) {
     ov.o_l = p.M * (v->o - p.c);
     ov.to_sphere = p.sphere_c - v->o;
     ov.to_sphere2 = Dot(ov.to_sphere, ov.to_sphere);
+    ov.sphere_r2 = p.sphere_r2;
     ScreenBox b;
     if (ProjectBox(*v, p, 0, &b)) {
       ov.u0 = b.entry.u0, ov.v0 = b.entry.v0, ov.u1 = b.entry.u1, ov.v1 = b.entry.v1;
+      ov.z_min = b.entry.z_min;
     }
   }
 }
@@ -113,6 +115,8 @@ View MakeView(const World& world, const StereoCamera& camera, const Pose& T_w_c)
   v.o = vec(T_w_c.translation()), v.rx = vec(R.col(0)), v.ry = vec(R.col(1)), v.rz = vec(R.col(2));
   v.fx = static_cast<float>(camera.fx), v.fy = static_cast<float>(camera.fy);
   v.cx = static_cast<float>(camera.cx), v.cy = static_cast<float>(camera.cy);
+  v.inv_fx = 1.0f / v.fx;
+  v.du = v.inv_fx * v.rx, v.dv = (1.0f / v.fy) * v.ry;
   v.width = camera.width, v.height = camera.height;
   v.tiles_x = (v.width + kTile - 1) / kTile, v.tiles_y = (v.height + kTile - 1) / kTile;
   CacheObjects(world, &v);

@@ -27,7 +27,8 @@ struct BinEntry {
 /// the vector to its bounding sphere.
 struct ObjectInView {
   Vec3 o_l, to_sphere;
-  float to_sphere2;
+  float to_sphere2, sphere_r2;           ///< |to_sphere|^2 and the squared sphere radius
+  float z_min = 0;                       ///< nearest depth of the bounding box in this camera
   float u0 = 1, v0 = 1, u1 = 0, v1 = 0;  ///< padded pixel rectangle (empty when not in view)
 
   bool Covers(float u, float v) const { return u >= u0 && u <= u1 && v >= v0 && v <= v1; }
@@ -37,6 +38,8 @@ struct View {
   Vec3 o;           ///< camera centre, world
   Vec3 rx, ry, rz;  ///< camera axes in the world (columns of R_w_c)
   float fx = 0, fy = 0, cx = 0, cy = 0;
+  float inv_fx = 0;  ///< radians per pixel at the image centre
+  Vec3 du, dv;       ///< change of a ray direction per pixel along u and v: rx / fx, ry / fy
   int width = 0, height = 0, tiles_x = 0, tiles_y = 0;
   std::vector<std::uint32_t> tile_begin;  ///< tile t owns entries [tile_begin[t], tile_begin[t+1])
   std::vector<BinEntry> entries;

@@ -83,7 +83,10 @@ void FormGroups(World* world) {
     g.end = i;
     g.sphere_c = 0.5f * (g.lo + g.hi);
     const Vec3 half = 0.5f * (g.hi - g.lo);
-    g.sphere_r2 = Dot(half, half);
+    float r = 0.0f;  // the members' spheres about the same centre, when that is tighter
+    for (std::uint32_t k = g.begin; k < g.end; ++k)
+      r = std::max(r, Norm(o[k].sphere_c - g.sphere_c) + std::sqrt(o[k].sphere_r2));
+    g.sphere_r2 = std::min(Dot(half, half), 1.002f * r * r);
     world->groups.push_back(g);
   }
 }

@@ -1,6 +1,12 @@
 furrow_test(furrow_sim_tests
-  SOURCES simulator_test.cpp revisits_test.cpp geometry_test.cpp realism_test.cpp
+  SOURCES simulator_test.cpp revisits_test.cpp
   DEPS furrow_sim opencv_features2d opencv_imgproc)
+
+# Geometry and realism render dozens of full-size frames (minutes under the sanitizers): e2e.
+furrow_test(furrow_sim_e2e_tests
+  SOURCES geometry_test.cpp realism_test.cpp
+  DEPS furrow_sim opencv_features2d opencv_imgproc
+  LABEL e2e)
 
 # `furrow simulate` as a process: bad arguments exit 2 with one line; a small run writes a
 # complete furrow log.

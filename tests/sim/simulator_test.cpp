@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <opencv2/core.hpp>
+#include <thread>
+#include <vector>
 
 #include "furrow/core/errors.hpp"
 #include "furrow/sim/simulator.hpp"
@@ -111,6 +113,22 @@ TEST(Determinism, SameSeedGivesByteIdenticalFramesAtAnyThreadCount) {
   }
   EXPECT_TRUE(Same(a.TopDownMap(), b.TopDownMap()));
   EXPECT_EQ(a.Parameters(), b.Parameters());
+}
+
+TEST(Determinism, ConcurrentRenderCallsOnOneSimulatorAgree) {
+  const Simulator sim(Short(1, 1));
+  const SimFrame alone = sim.Render(6);
+  std::vector<SimFrame> frames(3);
+  std::vector<std::thread> callers;
+  for (SimFrame& f : frames)
+    callers.emplace_back([&sim, &f]() { f = sim.Render(6); });
+  for (std::thread& t : callers)
+    t.join();
+  for (const SimFrame& f : frames) {
+    EXPECT_TRUE(Same(f.stereo.left, alone.stereo.left));
+    EXPECT_TRUE(Same(f.stereo.right, alone.stereo.right));
+    EXPECT_TRUE(Same(f.depth, alone.depth));
+  }
 }
 
 TEST(Determinism, SensorNoiseAndExposureAreSeededToo) {

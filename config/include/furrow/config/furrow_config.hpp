@@ -5,12 +5,15 @@
 #include "furrow/apps/config.hpp"
 #include "furrow/backend/config.hpp"
 #include "furrow/frontend/config.hpp"
+#include "furrow/loop/config.hpp"
 
 namespace furrow::config {
 
 struct FurrowConfig {
   apps::DatasetConfig dataset;        ///< section `dataset`
   frontend::FrontendConfig frontend;  ///< section `frontend` (orb, stereo, tracking, keyframe)
+  loop::LoopConfig loop;              ///< section `loop` (mode, retrieval, geometry); the
+                                      ///< pyramid scale and RANSAC seed are set by the pipeline
   backend::BackendConfig backend;     ///< section `backend`
 };
 
