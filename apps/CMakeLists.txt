@@ -12,6 +12,7 @@ furrow_library(furrow_apps
     src/datasets/kitti.cpp
     src/datasets/euroc.cpp
     src/datasets/open_dataset.cpp
+    src/loop_metrics.cpp
   PUBLIC_DEPS furrow_core furrow_config
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_calib3d)
 
@@ -23,9 +24,17 @@ add_executable(furrow
   src/commands/eval_command.cpp
   src/commands/simulate_command.cpp
   src/commands/vocab_command.cpp
-  src/commands/pgo_command.cpp)
+  src/commands/pgo_command.cpp
+  src/commands/loops_command.cpp
+  src/loops_pipeline.cpp
+  src/loops_report.cpp
+  src/loops_plots.cpp)
 target_include_directories(furrow PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(furrow PRIVATE furrow_apps furrow_eval furrow_vocab furrow_backend furrow_sim
-                                     furrow_frontend
+                                     furrow_frontend furrow_loop
                                      CLI11::CLI11 opencv_features2d opencv_imgcodecs)
 furrow_target_settings(furrow)
+# `furrow loops` finds the shipped vocabulary in the source tree unless --vocab or $FURROW_VOCAB
+# names another.
+target_compile_definitions(furrow PRIVATE
+  FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")

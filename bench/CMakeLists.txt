@@ -32,3 +32,10 @@ furrow_target_settings(furrow_frontend_bench)
 add_executable(furrow_sim_bench sim_bench.cpp)
 target_link_libraries(furrow_sim_bench PRIVATE furrow_sim)
 furrow_target_settings(furrow_sim_bench)
+
+# furrow_loop_bench [--vocab FILE] [--duration-s S] [--max-size N]: loop detector timing per
+# keyframe, one core: retrieval at database sizes up to 5000, the geometric check (issue 8).
+add_executable(furrow_loop_bench furrow_loop_bench.cpp)
+target_link_libraries(furrow_loop_bench PRIVATE furrow_loop furrow_sim)
+target_compile_definitions(furrow_loop_bench PRIVATE FURROW_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+furrow_target_settings(furrow_loop_bench)

@@ -43,9 +43,7 @@ int main(int argc, char** argv) {
   Register(app, runners,
            cli::AddPendingCommand(app, "demo", "Simulate the default field, then run on it", 9));
   Register(app, runners, cli::AddSimulateCommand(app));
-  Register(
-      app, runners,
-      cli::AddPendingCommand(app, "loops", "Loop detection alone on a log with ground truth", 8));
+  Register(app, runners, cli::AddLoopsCommand(app));
   Register(app, runners, cli::AddPgoCommand(app));
   Register(app, runners, cli::AddEvalCommand(app));
   Register(app, runners, cli::AddVocabCommand(app));

@@ -6,4 +6,5 @@ furrow_test(furrow_apps_tests
     kitti_test.cpp
     euroc_test.cpp
     euroc_real_test.cpp
+    loop_metrics_test.cpp
   DEPS furrow_apps opencv_imgcodecs opencv_features2d)

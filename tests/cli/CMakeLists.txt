@@ -25,7 +25,7 @@ furrow_cli_test(help 0 ARGS --help
 furrow_cli_test(no_args 0 OUT "Subcommands")
 furrow_cli_test(version 0 ARGS --version OUT "furrow [0-9]+\\.[0-9]+")
 furrow_cli_test(unknown_subcommand 2 ARGS frobnicate ERR_LINES 1)
-foreach(pending run demo loops bag)
+foreach(pending run demo bag)
   furrow_cli_test(pending_${pending} 2 ARGS ${pending} ERR "not available" ERR_LINES 1)
 endforeach()
 furrow_cli_test(dataset_missing_folder 2 ARGS dataset info /nonexistent/furrow-log
@@ -36,3 +36,4 @@ furrow_cli_test(dataset_euroc 0 ARGS dataset info ${SHARED_DATA}/stereo/euroc_mi
   OUT "euroc.*95 stereo pairs" REQUIRES ${SHARED_DATA}/stereo/euroc_micro_V101)
 include(eval_tests.cmake)
 include(pgo_tests.cmake)
+include(loops_tests.cmake)

@@ -15,6 +15,7 @@ Runner AddSimulateCommand(CLI::App& app);
 Runner AddDatasetCommand(CLI::App& app);
 Runner AddVocabCommand(CLI::App& app);
 Runner AddPgoCommand(CLI::App& app);
+Runner AddLoopsCommand(CLI::App& app);
 /// A subcommand whose issue has not landed yet: listed in --help, says so and exits 2.
 Runner AddPendingCommand(CLI::App& app, const std::string& name, const std::string& description,
                          int issue);

@@ -1,0 +1,285 @@
+// `furrow loops LOG`: loop detection alone on a log, as in the paper's experiments (issue 8).
+// Keyframes come from the frontend's odometry (or, with --keyframes-from-gt, every 0.5 m or
+// 10 degrees of ground truth); the loop detector runs over them; with ground truth each
+// detection is judged (cameras within --gt-radius, T_m_q within 1 m). Writes DIR/loops.csv,
+// loops.json, loops_map.svg and loops_errors.svg with -o DIR, prints a summary or --json.
+// `furrow loops verify LOG --query I --match J`: the geometric check of one pair of frames.
+// Bad input throws InputError; main prints one line and exits 2.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands/commands.hpp"
+#include "furrow/apps/dataset.hpp"
+#include "furrow/config/config.hpp"
+#include "furrow/core/atomic_file.hpp"
+#include "furrow/core/errors.hpp"
+#include "furrow/loop/geometry.hpp"
+#include "furrow/vocab/io.hpp"
+#include "loops_pipeline.hpp"
+#include "loops_report.hpp"
+
+namespace furrow::apps::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct CommonArgs {
+  std::string log, gt, config, mode;
+  bool json = false;
+};
+
+struct LoopsArgs {
+  CommonArgs common;
+  std::string out, vocab;
+  bool keyframes_from_gt = false;
+  double gt_radius_m = 2.0;
+};
+
+struct VerifyArgs {
+  CommonArgs common;
+  long long query = -1, match = -1;
+};
+
+double Since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The config file (or the defaults) with --mode applied.
+config::FurrowConfig LoadSettings(const CommonArgs& args) {
+  config::FurrowConfig c =
+      args.config.empty() ? config::FurrowConfig{} : config::LoadConfig(args.config);
+  if (!args.mode.empty() && !loop::ParseMode(args.mode, &c.loop.mode)) {
+    throw InputError("--mode", "", "unknown mode '" + args.mode + "' (improved, faithful or mono)");
+  }
+  return c;
+}
+
+std::unique_ptr<Dataset> Open(const CommonArgs& args, const config::FurrowConfig& c) {
+  DatasetOptions options;
+  options.config = c.dataset;
+  options.ground_truth = args.gt;
+  return OpenDataset(args.log, options);
+}
+
+void WriteOutputs(const std::string& dir, const loops::LoopsRun& run) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw EnvironmentError("cannot create output folder " + dir + ": " + ec.message());
+  const fs::path out(dir);
+  WriteFileAtomic(out / "loops.csv", loops::LoopsCsv(run));
+  WriteFileAtomic(out / "loops.json", loops::LoopsJson(run));
+  if (!run.metrics) return;
+  WriteFileAtomic(out / "loops_map.svg", loops::LoopsMapSvg(run));
+  WriteFileAtomic(out / "loops_errors.svg", loops::LoopsErrorsSvg(run));
+}
+
+int RunLoops(const LoopsArgs& args) {
+  const config::FurrowConfig c = LoadSettings(args.common);
+  const std::string vocab_path = loops::ResolveVocabulary(args.vocab);
+  if (!(args.gt_radius_m > 0.0)) throw InputError("--gt-radius", "", "must be positive, metres");
+  const std::unique_ptr<Dataset> dataset = Open(args.common, c);
+  for (const std::string& w : dataset->Warnings())
+    std::cerr << "loops: warning: " << w << "\n";
+  loops::LoopsRun run;
+  run.log = args.common.log;
+  run.frames = dataset->Size();
+  run.gt_frames = loops::GroundTruthPerFrame(*dataset);
+  if (args.keyframes_from_gt && !dataset->GroundTruth()) {
+    throw InputError(args.common.log, "",
+                     "--keyframes-from-gt needs ground truth (give --gt FILE)");
+  }
+  const vocab::Vocabulary vocabulary = vocab::ReadVocabulary(vocab_path);
+  auto start = Clock::now();
+  run.keyframe_source = args.keyframes_from_gt ? "ground truth every 0.5 m / 10 deg" : "frontend";
+  run.keyframes = args.keyframes_from_gt
+                      ? loops::GroundTruthKeyframes(*dataset, run.gt_frames, c.frontend)
+                      : loops::OdometryKeyframes(*dataset, run.gt_frames, c.frontend);
+  run.keyframes_s = Since(start);
+  if (run.keyframes.empty()) throw InputError(args.common.log, "", "gives no keyframe");
+  const double span_s = run.keyframes.back().t_s - run.keyframes.front().t_s;
+  const double rate = span_s > 0.0 ? static_cast<double>(run.keyframes.size()) / span_s : 10.0;
+  const loop::LoopConfig loop_config = loops::EffectiveLoopConfig(c.loop, c.frontend, rate);
+  run.mode = loop_config.mode;
+  start = Clock::now();
+  run.results = loops::DetectLoops(run.keyframes, vocabulary, dataset->Camera(), loop_config);
+  run.detection_s = Since(start);
+  for (loops::KeyframeRecord& kf : run.keyframes)
+    kf.features = {};
+  LoopMetricsConfig metrics;
+  metrics.gt_radius_m = args.gt_radius_m;
+  metrics.min_gap_s = loop_config.retrieval.min_gap_s;
+  loops::Evaluate(metrics, &run);
+  if (!args.out.empty()) WriteOutputs(args.out, run);
+  std::cout << (args.common.json ? loops::LoopsJson(run) : loops::LoopsText(run));
+  if (!args.common.json && args.out.empty()) std::cout << "(give -o DIR for loops.csv and plots)\n";
+  return 0;
+}
+
+std::size_t CheckedFrame(long long index, const char* option, const Dataset& dataset) {
+  if (index < 0 || static_cast<std::size_t>(index) >= dataset.Size()) {
+    throw InputError(option, "",
+                     "frame " + std::to_string(index) + " is out of range: the log has " +
+                         std::to_string(dataset.Size()) + " frames (0.." +
+                         std::to_string(dataset.Size() - 1) + ")");
+  }
+  return static_cast<std::size_t>(index);
+}
+
+const char* FailedStage(const loop::GeometryDiagnostics& d, const loop::GeometryConfig& g) {
+  if (d.matches_left < g.min_matches) return "matches_left";
+  if (d.matches_right >= 0 && d.matches_right < g.min_matches) return "matches_right";
+  if (d.four_way >= 0 && d.four_way < g.min_matches) return "four_way";
+  if (d.in_band >= 0 && d.in_band < g.min_matches) return "in_band";
+  return "inliers";
+}
+
+/// What `loops verify` found for one pair, for the two printers below.
+struct VerifyReport {
+  long long query = 0, match = 0;
+  std::size_t features_query = 0, features_match = 0;
+  loop::GeometryResult result;
+  loop::GeometryConfig geometry;
+  std::optional<DetectionCheck> check;
+  const char* Status() const { return result.ok ? "LOOP_DETECTED" : "NO_GEOMETRICAL_CONSISTENCY"; }
+};
+
+void PrintVerifyJson(const VerifyReport& v) {
+  const loop::GeometryDiagnostics& d = v.result.diag;
+  const Eigen::Vector3d& t = v.result.T_m_q.translation();
+  const Eigen::Quaterniond& q = v.result.T_m_q.quaternion();
+  const auto num = [](double x) { return loops::JsonNumber(x); };
+  std::cout << "{\"query\": " << v.query << ", \"match\": " << v.match << ", \"status\": \""
+            << v.Status() << "\", \"failed_stage\": "
+            << (v.result.ok ? std::string("null")
+                            : "\"" + std::string(FailedStage(d, v.geometry)) + "\"")
+            << ", \"stereo_features_query\": " << v.features_query
+            << ", \"stereo_features_match\": " << v.features_match
+            << ", \"matches_left\": " << d.matches_left
+            << ", \"matches_right\": " << d.matches_right << ", \"four_way\": " << d.four_way
+            << ", \"in_band\": " << d.in_band << ", \"ransac_inliers\": " << d.ransac_inliers
+            << ", \"inliers\": " << d.inliers << ", \"rms_px\": " << num(d.rms_px);
+  if (v.result.has_pose) {
+    std::cout << ", \"T_m_q\": {\"t\": [" << num(t.x()) << ", " << num(t.y()) << ", " << num(t.z())
+              << "], \"q\": [" << num(q.x()) << ", " << num(q.y()) << ", " << num(q.z()) << ", "
+              << num(q.w()) << "]}";
+  }
+  if (v.check) {
+    std::cout << ", \"gt_distance_m\": " << num(v.check->gt_distance_m);
+    if (v.result.has_pose) {
+      std::cout << ", \"translation_error_m\": " << num(v.check->translation_error_m)
+                << ", \"rotation_error_deg\": " << num(v.check->rotation_error_deg);
+    }
+  }
+  std::cout << "}\n";
+}
+
+void PrintVerifyText(const VerifyReport& v) {
+  const loop::GeometryDiagnostics& d = v.result.diag;
+  const loop::GeometryConfig& g = v.geometry;
+  const Eigen::Vector3d& t = v.result.T_m_q.translation();
+  const Eigen::Quaterniond& q = v.result.T_m_q.quaternion();
+  std::printf("verify: query frame %lld (%zu stereo features), match frame %lld (%zu)\n", v.query,
+              v.features_query, v.match, v.features_match);
+  std::printf("  ratio matches left %d, right %d (need %d each); 4-way %d; in depth band %d\n",
+              d.matches_left, d.matches_right, g.min_matches, d.four_way, d.in_band);
+  std::printf(
+      "  RANSAC inliers %d; inliers after refinement %d (need %d and %.0f %%), rms %.3f px\n",
+      d.ransac_inliers, d.inliers, g.min_inliers, 100.0 * g.min_inlier_ratio, d.rms_px);
+  std::printf("  status %s%s%s\n", v.Status(), v.result.ok ? "" : ", failed at ",
+              v.result.ok ? "" : FailedStage(d, g));
+  if (v.result.has_pose) {
+    std::printf("  T_m_q: t [%.4f %.4f %.4f] m, q [%.5f %.5f %.5f %.5f] (x y z w)\n", t.x(), t.y(),
+                t.z(), q.x(), q.y(), q.z(), q.w());
+  }
+  if (!v.check) return;
+  std::printf("  ground truth: cameras %.3f m apart", v.check->gt_distance_m);
+  if (v.result.has_pose) {
+    std::printf("; T_m_q error %.4f m, %.3f deg", v.check->translation_error_m,
+                v.check->rotation_error_deg);
+  }
+  std::printf("\n");
+}
+
+int RunVerify(const VerifyArgs& args) {
+  config::FurrowConfig c = LoadSettings(args.common);
+  const std::unique_ptr<Dataset> dataset = Open(args.common, c);
+  const std::size_t iq = CheckedFrame(args.query, "--query", *dataset);
+  const std::size_t im = CheckedFrame(args.match, "--match", *dataset);
+  const frontend::StereoFeatures fq =
+      loops::FrameFeatures(dataset->Frame(iq), dataset->Camera(), c.frontend);
+  const frontend::StereoFeatures fm =
+      loops::FrameFeatures(dataset->Frame(im), dataset->Camera(), c.frontend);
+  const loop::LoopConfig lc = loops::EffectiveLoopConfig(c.loop, c.frontend, 10.0);
+  VerifyReport v;
+  v.query = args.query;
+  v.match = args.match;
+  v.features_query = fq.left.size();
+  v.features_match = fm.left.size();
+  v.geometry = lc.geometry;
+  v.result = loop::VerifyPair(loop::MakeEntryFeatures(fq), loop::MakeEntryFeatures(fm),
+                              dataset->Camera(), lc.geometry, lc.mode, lc.geometry.seed);
+  const std::vector<std::optional<Pose>> gt = loops::GroundTruthPerFrame(*dataset);
+  if (gt[iq] && gt[im]) {
+    v.check = CheckDetection(*gt[iq], *gt[im], v.result.has_pose, v.result.T_m_q, {});
+  }
+  if (args.common.json) {
+    PrintVerifyJson(v);
+  } else {
+    PrintVerifyText(v);
+  }
+  return 0;
+}
+
+void AddCommon(CLI::App* sub, CommonArgs* args) {
+  sub->add_option("--gt", args->gt, "Ground truth (TUM, KITTI or EuRoC csv; default: the log's)");
+  sub->add_option("--config", args->config, "furrow config file (YAML; default: built-in)");
+  sub->add_option("--mode", args->mode,
+                  "Loop detector mode: improved | faithful | mono (default: the config's)");
+  sub->add_flag("--json", args->json, "Print one JSON object instead of the summary");
+}
+
+constexpr const char* kFooter =
+    "Output with -o DIR: loops.csv (one row per keyframe: status, stage counts, scores, T_m_q, "
+    "error versus ground truth), loops.json (as --json), and with ground truth loops_map.svg "
+    "(the path from above, detections as crosses coloured by error) and loops_errors.svg (box "
+    "plots). A detection is correct when the ground-truth cameras are within --gt-radius and "
+    "T_m_q is within 1 m of the truth. Faithful and mono modes count windows in keyframes: "
+    "loop.retrieval.*_frames are read at 10 Hz and rescaled to the keyframe rate. Vocabulary: "
+    "--vocab, else $FURROW_VOCAB, else the shipped vocab/furrow_default.fvoc. Example: furrow "
+    "loops field/ -o field_loops --keyframes-from-gt";
+
+}  // namespace
+
+Runner AddLoopsCommand(CLI::App& app) {
+  CLI::App* sub = app.add_subcommand("loops", "Loop detection alone on a log with ground truth");
+  sub->footer(kFooter);
+  sub->require_subcommand(0, 1);
+  auto args = std::make_shared<LoopsArgs>();
+  sub->add_option("LOG", args->common.log, "Log folder (furrow log, KITTI, EuRoC)");
+  AddCommon(sub, &args->common);
+  sub->add_option("-o,--output", args->out, "Folder for loops.csv, loops.json and the plots");
+  sub->add_option("--vocab", args->vocab, "Vocabulary (.fvoc, .txt, .yml)");
+  sub->add_flag("--keyframes-from-gt", args->keyframes_from_gt,
+                "Keyframes every 0.5 m or 10 deg of ground truth instead of the frontend's");
+  sub->add_option("--gt-radius", args->gt_radius_m,
+                  "Ground-truth camera distance of a correct loop, m")
+      ->capture_default_str();
+  CLI::App* verify = sub->add_subcommand(
+      "verify", "Geometric check of one pair of frames: every stage's count, T_m_q, its error");
+  auto vargs = std::make_shared<VerifyArgs>();
+  verify->add_option("LOG", vargs->common.log, "Log folder")->required();
+  verify->add_option("--query", vargs->query, "Query frame index in the log")->required();
+  verify->add_option("--match", vargs->match, "Match frame index in the log")->required();
+  AddCommon(verify, &vargs->common);
+  return [args, vargs, verify]() {
+    if (verify->parsed()) return RunVerify(*vargs);
+    if (args->common.log.empty()) throw InputError("LOG", "", "give the log folder (see --help)");
+    return RunLoops(*args);
+  };
+}
+
+}  // namespace furrow::apps::cli
