@@ -6,6 +6,8 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "furrow/core/json.hpp"
+
 namespace furrow::apps::loops {
 namespace {
 
@@ -38,15 +40,6 @@ std::string StatsJson(const Stats& s, bool with_p95) {
   return j + ", \"max\": " + num(s.max) + "}";
 }
 
-std::string JsonString(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out + "\"";
-}
-
 std::string Percent(std::optional<double> v) {
   return v ? Fixed(100.0 * *v, 1) + " %" : std::string("n/a");
 }
@@ -54,8 +47,7 @@ std::string Percent(std::optional<double> v) {
 }  // namespace
 
 std::string JsonNumber(std::optional<double> value) {
-  if (!value || !std::isfinite(*value)) return "null";
-  return General(*value, 6);
+  return value ? furrow::JsonNumber(*value) : std::string("null");
 }
 
 void Evaluate(const LoopMetricsConfig& config, LoopsRun* run) {
@@ -163,8 +155,8 @@ std::string LoopsCsv(const LoopsRun& run) {
 
 std::string LoopsJson(const LoopsRun& run) {
   std::ostringstream j;
-  j << "{\"log\": " << JsonString(run.log) << ", \"mode\": \"" << loop::ToString(run.mode)
-    << "\", \"keyframe_source\": " << JsonString(run.keyframe_source)
+  j << "{\"log\": " << JsonQuote(run.log) << ", \"mode\": \"" << loop::ToString(run.mode)
+    << "\", \"keyframe_source\": " << JsonQuote(run.keyframe_source)
     << ", \"frames\": " << run.frames << ", \"keyframes\": " << run.keyframes.size();
   int detections = 0;
   for (const loop::LoopResult& r : run.results)

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/json.hpp"
+
 namespace furrow::eval {
 
 class JsonWriter {
@@ -38,9 +40,7 @@ class JsonWriter {
   int base_indent_;
 };
 
-/// `value` with quotes and JSON escapes.
-std::string JsonQuote(const std::string& value);
-/// Shortest form that reads back to the same double; "null" when not finite.
-std::string JsonNumber(double value);
+using furrow::JsonNumber;  // furrow/core/json.hpp
+using furrow::JsonQuote;
 
 }  // namespace furrow::eval

@@ -2,7 +2,6 @@
 // (chordal initialisation, Levenberg-Marquardt with SuiteSparse), writes the result atomically and
 // prints vertices, edges, costs, iterations, time, and the repaired/rejected counts, or one JSON
 // object with --json. Bad input (unreadable or malformed file) throws InputError naming the line.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -12,6 +11,7 @@
 #include "commands/commands.hpp"
 #include "furrow/backend/backend.hpp"
 #include "furrow/backend/g2o.hpp"
+#include "furrow/core/json.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -48,28 +48,8 @@ class JsonObject {
   void AddNumber(const std::string& key, double value) { Add(key, Number(value)); }
   std::string Close() const { return (text_.empty() ? "{" : text_) + "}"; }
 
-  static std::string Number(double v) {
-    if (!std::isfinite(v)) return "null";
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-    return std::string(buffer, result.ptr);
-  }
-  static std::string Quote(const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-      if (c == '"' || c == '\\') {
-        out += '\\';
-        out += c;
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        char escaped[8];
-        std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
-        out += escaped;
-      } else {
-        out += c;
-      }
-    }
-    return out + "\"";
-  }
+  static std::string Number(double v) { return JsonNumber(v); }
+  static std::string Quote(const std::string& s) { return JsonQuote(s); }
 
  private:
   std::string text_;
