@@ -118,6 +118,10 @@ void Validate(const SimConfig& c) {
           "must be in [0.3, 10]");
   Require(c.camera_pitch_deg >= -20.0 && c.camera_pitch_deg <= 45.0, "camera_pitch_deg",
           "must be in [-20, 45]");
+  Require(c.blackout_start_s >= 0.0 && std::isfinite(c.blackout_start_s), "blackout_start_s",
+          "must be >= 0");
+  Require(c.blackout_duration_s >= 0.0 && std::isfinite(c.blackout_duration_s),
+          "blackout_duration_s", "must be >= 0");
   Require(c.threads >= 0, "threads", "must be >= 0");
 }
 
@@ -162,6 +166,12 @@ SimFrame Simulator::Render(std::size_t index) const {
   f.stereo.left = Expose(b->radiance, gain, sigma, Hash(m.world.seed, i, 0x4c));
   m.renderer.Render(f.T_w_c * T_c_r, b, nullptr, nullptr);
   f.stereo.right = Expose(b->radiance, gain, sigma, Hash(m.world.seed, i, 0x52));
+  const double t = f.stereo.t_s;
+  if (t >= m.config.blackout_start_s &&
+      t < m.config.blackout_start_s + m.config.blackout_duration_s) {
+    f.stereo.left.setTo(0);
+    f.stereo.right.setTo(0);
+  }
   return f;
 }
 
@@ -190,6 +200,8 @@ std::vector<std::pair<std::string, std::string>> Simulator::Parameters() const {
       {"sim.exposure_jitter", num(c.exposure_jitter)},
       {"sim.camera_height_m", num(c.camera_height_m)},
       {"sim.camera_pitch_deg", num(c.camera_pitch_deg)},
+      {"sim.blackout_start_s", num(c.blackout_start_s)},
+      {"sim.blackout_duration_s", num(c.blackout_duration_s)},
       {"camera.width", std::to_string(m.camera.width)},
       {"camera.height", std::to_string(m.camera.height)},
       {"camera.fx", num(m.camera.fx)},

@@ -9,22 +9,16 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <future>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
-#include <sstream>
 
 #include "commands/commands.hpp"
-#include "furrow/apps/trajectory_io.hpp"
-#include "furrow/config/camera_files.hpp"
-#include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
 #include "furrow/sim/simulator.hpp"
+#include "sim_log.hpp"
 
 namespace furrow::apps::cli {
 namespace {
 
-namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 struct SimulateArgs {
@@ -40,7 +34,9 @@ std::string OptionOf(const std::string& key) {
       {"scale", "--scale"},
       {"duration_s", "--duration-s"},
       {"noise_sigma", "--noise"},
-      {"exposure_jitter", "--exposure-jitter"}};
+      {"exposure_jitter", "--exposure-jitter"},
+      {"blackout_start_s", "--blackout-start-s"},
+      {"blackout_duration_s", "--blackout-duration-s"}};
   const auto it = options.find(key);
   return it == options.end() ? key : it->second;
 }
@@ -54,61 +50,6 @@ sim::SimConfig CheckedConfig(const SimulateArgs& args) {
     throw InputError(OptionOf(e.location()), "", e.reason());
   }
   return c;
-}
-
-/// Creates DIR, DIR/left and DIR/right. Without --force, refuses a folder that holds images.
-void PrepareFolders(const std::string& out, bool force) {
-  for (const char* sub : {"left", "right"}) {
-    const fs::path dir = fs::path(out) / sub;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec)
-      throw EnvironmentError("cannot create output folder " + dir.string() + ": " + ec.message());
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (entry.path().extension() != ".png") continue;
-      if (!force) {
-        throw EnvironmentError(dir.string() +
-                               " already holds images; choose another -o or pass --force");
-      }
-      fs::remove(entry.path());
-    }
-  }
-}
-
-void WritePng(const std::string& path, const cv::Mat& image) {
-  std::vector<unsigned char> bytes;
-  if (!cv::imencode(".png", image, bytes, {cv::IMWRITE_PNG_COMPRESSION, 1})) {
-    throw EnvironmentError("cannot encode " + path + " as PNG");
-  }
-  WriteFileAtomic(path, std::string(bytes.begin(), bytes.end()));
-}
-
-std::string FrameName(std::size_t i) {
-  char name[16];
-  std::snprintf(name, sizeof(name), "%06zu.png", i);
-  return name;
-}
-
-/// world.yaml: Simulator::Parameters() grouped into sections by their "section." prefix.
-std::string WorldYaml(const sim::Simulator& simulator) {
-  const sim::SimConfig& c = simulator.config();
-  std::ostringstream s;
-  s << "# furrow simulate: every parameter of this synthetic world. The sim: section alone\n"
-    << "# regenerates these images bit for bit:\n"
-    << "#   furrow simulate -o DIR --scenario " << sim::ScenarioName(c.scenario) << " --seed "
-    << c.seed << " --scale " << c.scale << " --duration-s " << c.duration_s << " --noise "
-    << c.noise_sigma << " --exposure-jitter " << c.exposure_jitter << "\n"
-    << "# The other sections are derived from it, listed for reference.\n";
-  std::string section;
-  for (const auto& [key, value] : simulator.Parameters()) {
-    const std::size_t dot = key.find('.');
-    if (key.substr(0, dot) != section) {
-      section = key.substr(0, dot);
-      s << section << ":\n";
-    }
-    s << "  " << key.substr(dot + 1) << ": " << value << "\n";
-  }
-  return s.str();
 }
 
 /// One line rewritten in place on a terminal (stderr); silent when stderr is not one.
@@ -137,28 +78,10 @@ class Progress {
 int Run(const SimulateArgs& args) {
   const sim::SimConfig config = CheckedConfig(args);
   const sim::Simulator simulator(config);
-  PrepareFolders(args.out, args.force);
-  const fs::path out(args.out);
   Progress progress(simulator.size());
-  std::vector<double> times;
-  std::future<void> writing;  // encodes frame i while frame i + 1 renders
-  for (std::size_t i = 0; i < simulator.size(); ++i) {
-    sim::SimFrame frame = simulator.Render(i);
-    times.push_back(frame.stereo.t_s);
-    if (writing.valid()) writing.get();
-    writing = std::async(std::launch::async, [&out, i, f = std::move(frame.stereo)]() {
-      WritePng(out / "left" / FrameName(i), f.left);
-      WritePng(out / "right" / FrameName(i), f.right);
-    });
-    progress.Frame(i + 1);
-  }
-  if (writing.valid()) writing.get();
+  WriteSimulatedLog(simulator, args.out, args.force, {},
+                    [&progress](std::size_t done) { progress.Frame(done); });
   progress.End();
-  WriteTimes(out / "times.txt", times);
-  WriteTrajectory(out / "groundtruth.txt", simulator.GroundTruth(), TrajectoryFormat::kTum);
-  config::WriteRectifiedCamera(out / "calib.yaml", simulator.Camera());
-  WriteFileAtomic(out / "world.yaml", WorldYaml(simulator));
-  WritePng(out / "map.png", simulator.TopDownMap());
   const sim::RevisitStats revisits = sim::CountRevisits(simulator.GroundTruth());
   std::printf(
       "simulate: %zu stereo pairs %dx%d (%s, seed %llu) in %s, %.1f pairs/s; %d revisits "
@@ -189,6 +112,12 @@ Runner AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--exposure-jitter", args->config.exposure_jitter,
                   "Std. dev. of the per-frame log exposure gain")
+      ->capture_default_str();
+  sub->add_option("--blackout-start-s", args->config.blackout_start_s,
+                  "Black frames (a covered lens) from this time, seconds")
+      ->capture_default_str();
+  sub->add_option("--blackout-duration-s", args->config.blackout_duration_s,
+                  "... for this long, seconds (0: none)")
       ->capture_default_str();
   sub->add_flag("--force", args->force, "Overwrite the images of a log already in the folder");
   return [args]() { return Run(*args); };

@@ -34,6 +34,8 @@ struct SimConfig {
   double exposure_jitter = 0.0;          ///< std. dev. of the per-frame log gain (0.05 ~ 5 %)
   double camera_height_m = 1.6;          ///< left camera above the ground, metres
   double camera_pitch_deg = 8.0;         ///< camera pitched down from horizontal, degrees
+  double blackout_start_s = 0.0;         ///< frames with blackout_start_s <= t_s <
+  double blackout_duration_s = 0.0;      ///< start + duration are black (a covered lens); 0: none
   int threads = 0;                       ///< render threads, 0 = all hardware threads
 };
 
