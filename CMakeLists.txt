@@ -3,6 +3,7 @@ project(furrow VERSION 0.1.0 LANGUAGES CXX)
 
 option(FURROW_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(FURROW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FURROW_BUILD_BENCH "Build the benchmark programs of bench/" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,7 +34,9 @@ add_subdirectory(vocab)
 add_subdirectory(loop)
 add_subdirectory(backend)
 add_subdirectory(apps)
-add_subdirectory(bench)
+if(FURROW_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 
 if(FURROW_BUILD_TESTS)
   add_subdirectory(tests)

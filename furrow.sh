@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # furrow.sh: set-up, build and run furrow with one command (see README.md).
-#   ./furrow.sh demo   install what is missing, build Release, run the main job on the default
-#                      synthetic field
-#   ./furrow.sh test   install what is missing, build, run the whole test suite: the Release
-#                      build's tests, then the unit tests again under ASan + UBSan (Debug)
+#   ./furrow.sh demo   install what is missing, build Release, run `furrow demo`: simulate the
+#                      default field (cached in build/sim-cache), reconstruct it with and without
+#                      loops, write furrow-demo/ (report.html, metrics.json, ...)
+#   ./furrow.sh test   install what is missing (also chromium, for the report's browser test),
+#                      build, run the whole test suite: the Release build's tests, then the unit
+#                      tests again under ASan + UBSan (Debug, benchmarks not built)
 #   ./furrow.sh build  install what is missing and build Release only
 # Installing is idempotent: packages already present are not touched, and nothing is printed.
 set -euo pipefail
@@ -11,13 +13,14 @@ cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config libopencv-dev libeigen3-dev libceres-dev
           libsuitesparse-dev libyaml-cpp-dev libgtest-dev libcli11-dev)
+TEST_PACKAGES=(chromium)
 JOBS=$(nproc 2>/dev/null || echo 2)
 BUILD_DIR=${FURROW_BUILD_DIR:-build}
 ASAN_DIR=${FURROW_ASAN_DIR:-build-asan}
 
-install_deps() {
+install_deps() {  # install_deps [extra packages]
   local missing=() p
-  for p in "${PACKAGES[@]}"; do
+  for p in "${PACKAGES[@]}" "$@"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   [ ${#missing[@]} -eq 0 ] && return 0
@@ -45,7 +48,7 @@ run_tests() {
   echo "== Release tests"
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
   echo "== Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (Debug)"
-  configure "$ASAN_DIR" Debug -DFURROW_SANITIZE=ON
+  configure "$ASAN_DIR" Debug -DFURROW_SANITIZE=ON -DFURROW_BUILD_BENCH=OFF
   cmake --build "$ASAN_DIR" -j "$JOBS"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
@@ -54,12 +57,12 @@ run_tests() {
 
 run_demo() {
   build_release --target furrow
-  "$BUILD_DIR/apps/furrow" --help
+  "$BUILD_DIR/apps/furrow" demo
 }
 
 case "${1:-}" in
   demo) install_deps && run_demo ;;
-  test) install_deps && run_tests ;;
+  test) install_deps "${TEST_PACKAGES[@]}" && run_tests ;;
   build) install_deps && build_release ;;
   *)
     echo "usage: ./furrow.sh demo|test|build" >&2

@@ -38,10 +38,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
 
   std::map<std::string, Runner> runners;
-  Register(app, runners,
-           cli::AddPendingCommand(app, "run", "Reconstruct a trajectory from a stereo log", 9));
-  Register(app, runners,
-           cli::AddPendingCommand(app, "demo", "Simulate the default field, then run on it", 9));
+  Register(app, runners, cli::AddRunCommand(app, argc, argv));
+  Register(app, runners, cli::AddDemoCommand(app));
   Register(app, runners, cli::AddSimulateCommand(app));
   Register(app, runners, cli::AddLoopsCommand(app));
   Register(app, runners, cli::AddPgoCommand(app));

@@ -1,5 +1,7 @@
 #include "furrow/apps/svg.hpp"
 
+#include "furrow/apps/loop_metrics.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -7,6 +9,12 @@
 
 namespace furrow::apps {
 namespace {
+
+std::string General(double v, int precision) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof(buffer), "%.*g", precision, v);
+  return buffer;
+}
 
 std::string Num(double v) {
   char buffer[32];
@@ -304,6 +312,55 @@ std::string RenderTrajectoryPlot(const TrajectoryPlot& plot) {
   }
   DrawColourBar(svg, 20 + kLeft, kHeader + rows * cell_h + 16, max_error, plot.error_label);
   return svg.Finish();
+}
+
+/// One box plot panel: box q1..q3, median, whiskers to the extremes, the points beside it.
+void BoxPlot(SvgWriter& svg, double x, double y, double w, double h, const std::string& title,
+             const std::vector<double>& values, const char* unit) {
+  svg.Rect(x, y, w, h, {"#bbb", 1.0, "#fafafa", ""});
+  SvgTextStyle t;
+  t.anchor = "middle";
+  t.bold = true;
+  svg.Text(x + w / 2, y - 8, title + " [" + unit + "]", t);
+  if (values.empty()) {
+    svg.Text(x + w / 2, y + h / 2, "no samples", {12.0, "middle", "#888", false, 0.0});
+    return;
+  }
+  std::vector<double> v = values;
+  std::sort(v.begin(), v.end());
+  const Stats s = Summarise(v);
+  const auto quantile = [&](double p) {
+    const double rank = p * static_cast<double>(v.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(rank);
+    const std::size_t hi = std::min(v.size() - 1, lo + 1);
+    return v[lo] + (rank - static_cast<double>(lo)) * (v[hi] - v[lo]);
+  };
+  // The axis ends at the largest sample or, with far outliers (a wrong loop's metres beside
+  // millimetres), at q3 + 3 IQR; samples beyond are drawn on the top edge and counted.
+  const double iqr = quantile(0.75) - quantile(0.25);
+  const double top = std::max(1e-12, std::min(v.back(), quantile(0.75) + 3.0 * iqr)) * 1.08;
+  const auto py = [&](double value) { return y + h - std::min(value, top) / top * h; };
+  const long above = std::count_if(v.begin(), v.end(), [&](double value) { return value > top; });
+  if (above > 0) {
+    svg.Text(x + w - 4, y + 14, std::to_string(above) + " above the axis",
+             {10.0, "end", "#c33", false, 0.0});
+  }
+  const double step = NiceStep(top / 5.0);
+  for (double tick = 0.0; tick <= top; tick += step) {
+    svg.Line(x, py(tick), x + w, py(tick), {"#e4e4e4", 1.0, "none", ""});
+    svg.Text(x - 4, py(tick) + 4, General(tick, 6), {10.0, "end", "#555", false, 0.0});
+  }
+  const double cx = x + w * 0.38, half = w * 0.16;
+  svg.Line(cx, py(v.front()), cx, py(v.back()), {"#333", 1.0, "none", ""});
+  svg.Rect(cx - half, py(quantile(0.75)), 2 * half, py(quantile(0.25)) - py(quantile(0.75)),
+           {"#333", 1.0, "#cfe0ef", ""});
+  svg.Line(cx - half, py(s.median), cx + half, py(s.median), {"#c33", 2.0, "none", ""});
+  for (double value : v)
+    svg.Circle(x + w * 0.75, py(value), 1.6, {"none", 1.0, "#4a7ab0", ""});
+  svg.Text(x + w / 2, y + h + 16,
+           "n " + std::to_string(s.count) + ", median " + General(s.median, 3) + ", max " +
+               General(s.max, 3),
+           {10.0, "middle", "#333", false, 0.0});
 }
 
 }  // namespace furrow::apps

@@ -21,6 +21,23 @@ std::vector<Field<apps::DatasetConfig>> DatasetFields() {
   };
 }
 
+std::vector<Field<apps::PipelineConfig>> PipelineFields() {
+  using C = apps::PipelineConfig;
+  return {
+      FlagField("loops", &C::loops, "detect and close loops (false: odometry only, --no-loops)"),
+      NumberField("loop_chi2", &C::loop_chi2, "-", Range::Positive(),
+                  "reject a loop whose correction vs the odometry exceeds this chi-square (6 dof)"),
+      NumberField("drift_allowance_pct", &C::drift_allowance_pct, "%", Range::AtLeast(0.0),
+                  "odometry check: translation drift sigma, % of the path between the keyframes"),
+      NumberField("drift_allowance_deg_per_100m", &C::drift_allowance_deg_per_100m, "deg/100 m",
+                  Range::AtLeast(0.0), "odometry check: rotation drift sigma per 100 m of path"),
+      NumberField("verdict_rel", &C::verdict_rel, "-", Range::AtLeast(0.0),
+                  "ledger: helpful/harmful when the ATE changes by more than this fraction"),
+      NumberField("verdict_abs_m", &C::verdict_abs_m, "m", Range::AtLeast(0.0),
+                  "ledger: ... and by more than this"),
+  };
+}
+
 std::vector<Field<frontend::OrbConfig>> OrbFields() {
   using C = frontend::OrbConfig;
   return {
@@ -298,6 +315,7 @@ std::vector<Field<FurrowConfig>> FurrowTable() {
       Section("frontend", &FurrowConfig::frontend, FrontendFields()),
       Section("loop", &FurrowConfig::loop, LoopFields()),
       Section("backend", &FurrowConfig::backend, BackendFields()),
+      Section("pipeline", &FurrowConfig::pipeline, PipelineFields()),
   });
 }
 

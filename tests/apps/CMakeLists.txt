@@ -8,3 +8,17 @@ furrow_test(furrow_apps_tests
     euroc_real_test.cpp
     loop_metrics_test.cpp
   DEPS furrow_apps opencv_imgcodecs opencv_features2d)
+
+# The pipeline of `furrow run`: unit tests (short simulated logs) and end-to-end accuracy tests
+# on the simulated field at half scale (label e2e).
+furrow_test(furrow_pipeline_tests
+  SOURCES pipeline_test.cpp
+  DEPS furrow_pipeline furrow_sim)
+target_compile_definitions(furrow_pipeline_tests PRIVATE
+  FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")
+furrow_test(furrow_pipeline_e2e_tests
+  SOURCES pipeline_e2e_test.cpp
+  DEPS furrow_pipeline furrow_sim
+  LABEL e2e)
+target_compile_definitions(furrow_pipeline_e2e_tests PRIVATE
+  FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")

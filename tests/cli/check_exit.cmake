@@ -1,11 +1,17 @@
 # Runs a furrow command as a process and checks its exit code and output.
 #   cmake -DCMD="furrow|arg|..."  (arguments separated by |) -DEXPECT_CODE=N [-DEXPECT_OUT=regex] [-DEXPECT_ERR=regex]
-#         [-DEXPECT_ERR_LINES=N] [-DREQUIRE_PATH=path] -P check_exit.cmake
+#         [-DEXPECT_ERR_LINES=N] [-DREQUIRE_PATH=path] [-DCLEAN_PATH=path] [-DEXPECT_NO_PATH=path]
+#         [-DEXPECT_FILES=a|b|...] -P check_exit.cmake
+# CLEAN_PATH is removed before the command runs; EXPECT_NO_PATH must not exist after it (bad input
+# leaves no partial output); EXPECT_FILES must all exist after it.
 # REQUIRE_PATH: skip (prints "SKIP: ", which CTest's SKIP_REGULAR_EXPRESSION turns into a skipped
 # test) when that path does not exist.
 if(DEFINED REQUIRE_PATH AND NOT EXISTS "${REQUIRE_PATH}")
   message("SKIP: ${REQUIRE_PATH} is absent")
   return()
+endif()
+if(DEFINED CLEAN_PATH)
+  file(REMOVE_RECURSE "${CLEAN_PATH}")
 endif()
 string(REPLACE "|" ";" CMD "${CMD}")
 execute_process(COMMAND ${CMD} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -25,4 +31,15 @@ if(DEFINED EXPECT_ERR_LINES)
   if(NOT n EQUAL EXPECT_ERR_LINES)
     message(FATAL_ERROR "expected ${EXPECT_ERR_LINES} line(s) on stderr, got ${n}")
   endif()
+endif()
+if(DEFINED EXPECT_NO_PATH AND EXISTS "${EXPECT_NO_PATH}")
+  message(FATAL_ERROR "${EXPECT_NO_PATH} exists: output was written despite the error")
+endif()
+if(DEFINED EXPECT_FILES)
+  string(REPLACE "|" ";" files "${EXPECT_FILES}")
+  foreach(f ${files})
+    if(NOT EXISTS "${f}")
+      message(FATAL_ERROR "expected output ${f} is missing")
+    endif()
+  endforeach()
 endif()

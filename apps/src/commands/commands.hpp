@@ -16,6 +16,9 @@ Runner AddDatasetCommand(CLI::App& app);
 Runner AddVocabCommand(CLI::App& app);
 Runner AddPgoCommand(CLI::App& app);
 Runner AddLoopsCommand(CLI::App& app);
+/// `furrow run`; argc/argv are kept for run.yaml's record of the command line.
+Runner AddRunCommand(CLI::App& app, int argc, char** argv);
+Runner AddDemoCommand(CLI::App& app);
 /// A subcommand whose issue has not landed yet: listed in --help, says so and exits 2.
 Runner AddPendingCommand(CLI::App& app, const std::string& name, const std::string& description,
                          int issue);

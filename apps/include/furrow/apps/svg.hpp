@@ -71,4 +71,9 @@ struct TrajectoryPlot {
 /// metres, reference dashed grey with its start marked, a legend, a colour bar and a scale bar.
 std::string RenderTrajectoryPlot(const TrajectoryPlot& plot);
 
+/// A box plot panel at (x, y), w x h px: box q1..q3, median, whiskers to the extremes, the
+/// samples beside it, titled "title [unit]"; far outliers (beyond q3 + 3 IQR) on the top edge.
+void BoxPlot(SvgWriter& svg, double x, double y, double w, double h, const std::string& title,
+             const std::vector<double>& values, const char* unit);
+
 }  // namespace furrow::apps

@@ -15,6 +15,7 @@ struct FurrowConfig {
   loop::LoopConfig loop;              ///< section `loop` (mode, retrieval, geometry); the
                                       ///< pyramid scale and RANSAC seed are set by the pipeline
   backend::BackendConfig backend;     ///< section `backend`
+  apps::PipelineConfig pipeline;      ///< section `pipeline` (furrow run)
 };
 
 }  // namespace furrow::config

@@ -1,0 +1,449 @@
+// `furrow run LOG -o DIR`: the whole pipeline (furrow/apps/pipeline.hpp) over a log, the files of
+// ARCHITECTURE.md "Files" in DIR, and with ground truth both trajectories' errors and the
+// per-loop ledger. --max-ate, --max-drift-pct and --min-loops make the exit code 3 when missed.
+// `furrow demo [-o DIR]`: simulates the default field (cached by its parameters), then runs.
+// Everything that can be checked before processing is (config, vocabulary, dataset); outputs
+// are written only at the end, each atomically, so bad input leaves DIR without partial files.
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands/commands.hpp"
+#include "furrow/apps/dataset.hpp"
+#include "furrow/apps/pipeline.hpp"
+#include "furrow/apps/run_evaluation.hpp"
+#include "furrow/apps/trajectory_io.hpp"
+#include "furrow/backend/g2o.hpp"
+#include "furrow/config/config.hpp"
+#include "furrow/core/atomic_file.hpp"
+#include "furrow/core/errors.hpp"
+#include "furrow/vocab/io.hpp"
+#include "loops_pipeline.hpp"
+#include "run_outputs.hpp"
+#include "sim_log.hpp"
+
+namespace furrow::apps::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr int kMissedTarget = 3;
+
+struct RunArgs {
+  std::string log, out, config, vocab, gt, align = "se3";
+  bool no_loops = false, strict = false;
+  std::optional<double> max_ate, max_drift_pct;
+  std::optional<int> min_loops;
+  std::string command_line;
+};
+
+struct DemoArgs {
+  std::string out = "furrow-demo", cache, vocab;
+  std::uint64_t seed = 1;
+  double scale = 0.5, duration_s = 180.0;
+};
+
+double PeakMemoryMb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;  // Linux: kilobytes
+}
+
+/// One line rewritten in place on a terminal (stderr); silent when stderr is not one.
+class Progress {
+ public:
+  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) != 0) {}
+  void Step(std::size_t done, const Pipeline& p) {
+    if (!tty_ || (done % 10 != 0 && done != total_)) return;
+    const double s = std::max(1e-9, std::chrono::duration<double>(Clock::now() - start_).count());
+    const double rate = static_cast<double>(done) / s;
+    std::fprintf(stderr,
+                 "\rrun: frame %zu/%zu, %.1f frames/s, %zu keyframes, %d loops, ETA %.0f s ", done,
+                 total_, rate, p.keyframes().size(), run::AcceptedLoops(p),
+                 static_cast<double>(total_ - done) / rate);
+  }
+  ~Progress() {
+    if (tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  std::size_t total_;
+  bool tty_;
+  Clock::time_point start_ = Clock::now();
+};
+
+/// Everything needed before the first frame, checked up front.
+struct Prepared {
+  config::FurrowConfig config;
+  std::unique_ptr<Dataset> dataset;
+  std::optional<vocab::Vocabulary> vocabulary;
+  run::RunInfo info;
+  eval::EvalConfig eval;
+};
+
+Prepared Prepare(const RunArgs& args) {
+  Prepared p;
+  p.config = args.config.empty() ? config::FurrowConfig{} : config::LoadConfig(args.config);
+  if (args.no_loops) p.config.pipeline.loops = false;
+  const std::optional<eval::AlignmentMode> align = eval::ParseAlignmentMode(args.align);
+  if (!align) {
+    throw InputError("--align", "",
+                     "unknown alignment '" + args.align + "' (none, se3, sim3, origin, posyaw)");
+  }
+  p.eval.alignment = *align;
+  if (args.max_ate && !(*args.max_ate > 0.0)) {
+    throw InputError("--max-ate", "", "must be positive, metres");
+  }
+  if (args.max_drift_pct && !(*args.max_drift_pct > 0.0)) {
+    throw InputError("--max-drift-pct", "", "must be positive, percent");
+  }
+  if (args.min_loops && *args.min_loops < 0) {
+    throw InputError("--min-loops", "", "must be 0 or more");
+  }
+  if (args.min_loops && *args.min_loops > 0 && !p.config.pipeline.loops) {
+    throw InputError("--min-loops", "", "cannot be met with loops off (--no-loops)");
+  }
+  if (p.config.pipeline.loops) {
+    p.info.vocabulary = loops::ResolveVocabulary(args.vocab);
+    p.vocabulary = vocab::ReadVocabulary(p.info.vocabulary);
+    p.info.vocabulary_checksum = vocab::ChecksumHex(vocab::VocabularyChecksum(*p.vocabulary));
+  }
+  DatasetOptions options;
+  options.config = p.config.dataset;
+  options.ground_truth = args.gt;
+  p.dataset = OpenDataset(args.log, options);
+  if (p.dataset->Size() == 0) throw InputError(args.log, "", "holds no frames");
+  if ((args.max_ate || args.max_drift_pct) && !p.dataset->GroundTruth()) {
+    throw InputError(args.log, "",
+                     std::string(args.max_ate ? "--max-ate" : "--max-drift-pct") +
+                         " needs ground truth (the log has none; give --gt FILE)");
+  }
+  run::RunInfo& info = p.info;
+  info.input = args.log;
+  info.kind = p.dataset->Kind();
+  info.config = p.config;
+  info.frames = p.dataset->Size();
+  info.command_line = args.command_line;
+  info.alignment = eval::AlignmentModeName(p.eval.alignment);
+  info.warnings = p.dataset->Warnings();
+  info.data_s = p.dataset->Stamp(p.dataset->Size() - 1) - p.dataset->Stamp(0);
+  if (p.dataset->Size() > 1) {
+    info.data_s += info.data_s / static_cast<double>(p.dataset->Size() - 1);
+  }
+  return p;
+}
+
+PipelineSettings Settings(const config::FurrowConfig& c) {
+  PipelineSettings s;
+  s.frontend = c.frontend;
+  s.loop = c.loop;
+  s.backend = c.backend;
+  s.pipeline = c.pipeline;
+  return s;
+}
+
+void WriteOutputs(const std::string& dir, const Pipeline& pipeline, const run::RunInfo& info) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw EnvironmentError("cannot create output folder " + dir + ": " + ec.message());
+  const fs::path out(dir);
+  WriteTrajectory(out / "trajectory_odometry.txt", pipeline.OdometryTrajectory(),
+                  TrajectoryFormat::kTum);
+  WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(), TrajectoryFormat::kTum);
+  if (info.kind == "kitti") {
+    WriteTrajectory(out / "trajectory_odometry.kitti", pipeline.OdometryTrajectory(),
+                    TrajectoryFormat::kKitti);
+    WriteTrajectory(out / "trajectory_loops.kitti", pipeline.Trajectory(),
+                    TrajectoryFormat::kKitti);
+  }
+  WriteFileAtomic(out / "keyframes.csv", run::KeyframesCsv(pipeline));
+  WriteFileAtomic(out / "loops.csv", run::LoopsCsv(pipeline, info));
+  backend::WriteG2o((out / "graph.g2o").string(), run::FinalGraph(pipeline));
+  WriteFileAtomic(out / "run.yaml", run::RunYaml(info));
+  WriteFileAtomic(out / "report.html", run::ReportHtml(pipeline, info));
+  WriteFileAtomic(out / "metrics.json", run::MetricsJson(pipeline, info));
+}
+
+/// The run's targets; returns the exit code (0, or 3 with one line on stderr).
+int CheckTargets(const RunArgs& args, const Pipeline& pipeline, const run::RunInfo& info) {
+  char line[200];
+  if (args.min_loops && run::AcceptedLoops(pipeline) < *args.min_loops) {
+    std::snprintf(line, sizeof(line), "%d loops accepted < --min-loops %d",
+                  run::AcceptedLoops(pipeline), *args.min_loops);
+    std::cerr << "furrow run: target missed: " << line << "\n";
+    return kMissedTarget;
+  }
+  const eval::EvalResult* loops = info.evaluation ? &info.evaluation->loops : nullptr;
+  if (args.max_ate) {
+    if (!loops || !loops->valid || !(loops->ate.rmse <= *args.max_ate)) {
+      std::snprintf(line, sizeof(line), "ATE %.4f m > --max-ate %g m",
+                    loops && loops->valid ? loops->ate.rmse : std::nan(""), *args.max_ate);
+      std::cerr << "furrow run: target missed: " << line << "\n";
+      return kMissedTarget;
+    }
+  }
+  if (args.max_drift_pct) {
+    if (!loops || !loops->valid || !loops->kitti) {
+      std::cerr << "furrow run: target missed: --max-drift-pct cannot be checked: the "
+                   "trajectory is shorter than the shortest KITTI segment (100 m)\n";
+      return kMissedTarget;
+    }
+    if (!(loops->kitti->t_err_pct <= *args.max_drift_pct)) {
+      std::snprintf(line, sizeof(line), "KITTI drift %.3f %% > --max-drift-pct %g %%",
+                    loops->kitti->t_err_pct, *args.max_drift_pct);
+      std::cerr << "furrow run: target missed: " << line << "\n";
+      return kMissedTarget;
+    }
+  }
+  return 0;
+}
+
+std::string Ate(const eval::EvalResult& r) {
+  char b[64];
+  std::snprintf(b, sizeof(b), "%.3f m", r.ate.rmse);
+  return r.valid ? b : "n/a (" + r.reason + ")";
+}
+
+/// The run itself: the pipeline after Finish() and what the outputs need besides it.
+struct Outcome {
+  std::unique_ptr<Pipeline> pipeline;
+  run::RunInfo info;
+};
+
+/// After the last frame: the final solve, the evaluation against ground truth, peak memory.
+void Conclude(Prepared& p, Clock::time_point start, Outcome* o) {
+  o->pipeline->Finish();
+  o->info.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  if (p.dataset->GroundTruth()) {
+    o->info.ground_truth = *p.dataset->GroundTruth();
+    LoopMetricsConfig metrics;
+    metrics.min_gap_s = p.config.loop.retrieval.min_gap_s;
+    o->info.evaluation = EvaluateRun(*o->pipeline, o->info.ground_truth,
+                                     loops::GroundTruthPerFrame(*p.dataset), p.eval, metrics);
+  }
+  o->info.peak_memory_mb = PeakMemoryMb();
+}
+
+Outcome Execute(const RunArgs& args, Prepared& p) {
+  Outcome o;
+  o.info = std::move(p.info);
+  const auto start = Clock::now();
+  o.pipeline = std::make_unique<Pipeline>(
+      p.dataset->Camera(), p.vocabulary ? &*p.vocabulary : nullptr, Settings(p.config));
+  Pipeline& pipeline = *o.pipeline;
+  {
+    Progress progress(p.dataset->Size());
+    for (std::size_t i = 0; i < p.dataset->Size(); ++i) {
+      StereoFrame frame;
+      bool readable = true;
+      const auto read_start = Clock::now();
+      try {
+        frame = p.dataset->Frame(i);
+      } catch (const InputError& e) {
+        if (args.strict) throw;
+        readable = false;
+        const std::string warning =
+            "frame " + std::to_string(i) + ": " + e.what() + "; treated as a gap";
+        std::cerr << "run: warning: " << warning << "\n";
+        o.info.warnings.push_back(warning);
+      }
+      pipeline.timer().Add(
+          "read", std::chrono::duration<double, std::milli>(Clock::now() - read_start).count());
+      if (readable) {
+        pipeline.Feed(frame);
+      } else {
+        pipeline.FeedGap(i, p.dataset->Stamp(i));
+        ++o.info.unreadable;
+      }
+      progress.Step(i + 1, pipeline);
+    }
+  }
+  Conclude(p, start, &o);
+  return o;
+}
+
+void PrintSummary(const Pipeline& pipeline, const run::RunInfo& info, const std::string& out) {
+  std::printf(
+      "run: %zu frames (%zu tracked, %zu lost, %zu unreadable), %d segment(s), %zu "
+      "keyframes, %.1f m\n",
+      info.frames, run::TrackedFrames(pipeline), run::LostFrames(pipeline), info.unreadable,
+      run::Segments(pipeline), pipeline.keyframes().size(), run::LengthM(pipeline, info));
+  std::printf("loops: %zu candidates verified, %d accepted, %d rejected\n", pipeline.loops().size(),
+              run::AcceptedLoops(pipeline), run::RejectedLoops(pipeline));
+  if (info.evaluation) {
+    const RunEvaluation& e = *info.evaluation;
+    std::printf("ATE (%s): odometry %s -> with loops %s\n", info.alignment.c_str(),
+                Ate(e.odometry).c_str(), Ate(e.loops).c_str());
+    int helpful = 0, neutral = 0, harmful = 0;
+    for (const LedgerEntry& l : e.ledger) {
+      if (!l.accepted) continue;
+      helpful += l.verdict == "helpful";
+      neutral += l.verdict == "neutral";
+      harmful += l.verdict == "harmful";
+    }
+    std::printf("accepted loops: %d helpful, %d neutral, %d harmful\n", helpful, neutral, harmful);
+  }
+  std::cout << run::TimingTable(pipeline, info);
+  std::printf("outputs in %s; metrics: %s; report: %s\n", out.c_str(),
+              (fs::path(out) / "metrics.json").c_str(), (fs::path(out) / "report.html").c_str());
+}
+
+int RunCommand(const RunArgs& args) {
+  Prepared p = Prepare(args);
+  for (const std::string& w : p.info.warnings)
+    std::cerr << "run: warning: " << w << "\n";
+  Outcome o = Execute(args, p);
+  WriteOutputs(args.out, *o.pipeline, o.info);
+  PrintSummary(*o.pipeline, o.info, args.out);
+  return CheckTargets(args, *o.pipeline, o.info);
+}
+
+/// Where simulated demo logs are kept: --cache, else $FURROW_CACHE, else the build folder.
+std::string CacheRoot(const DemoArgs& args) {
+  if (!args.cache.empty()) return args.cache;
+  const char* env = std::getenv("FURROW_CACHE");
+  if (env != nullptr && *env != '\0') return env;
+  return std::string(FURROW_BUILD_DIR) + "/sim-cache";
+}
+
+/// The demo's cached log of the field: the folder, and whether it is complete with the same
+/// world (its complete.yaml holds world.yaml's text, written last).
+struct DemoLog {
+  fs::path dir;
+  bool cached = false;
+};
+
+DemoLog FindDemoLog(const DemoArgs& args, const sim::Simulator& simulator) {
+  const sim::SimConfig& c = simulator.config();
+  char name[96];
+  std::snprintf(name, sizeof(name), "field-seed%llu-scale%g-%gs",
+                static_cast<unsigned long long>(c.seed), c.scale, c.duration_s);
+  DemoLog log;
+  log.dir = fs::path(CacheRoot(args)) / name;
+  std::ifstream in(log.dir / "complete.yaml");
+  std::stringstream cached;
+  cached << in.rdbuf();
+  log.cached = in.good() && cached.str() == WorldYaml(simulator);
+  return log;
+}
+
+int DemoCommand(const DemoArgs& args) {
+  sim::SimConfig sim_config;
+  sim_config.seed = args.seed;
+  sim_config.scale = args.scale;
+  sim_config.duration_s = args.duration_s;
+  const sim::Simulator simulator(sim_config);
+  RunArgs run;
+  run.out = args.out;
+  run.vocab = loops::ResolveVocabulary(args.vocab);  // before the simulation: fail early
+  const DemoLog log = FindDemoLog(args, simulator);
+  run.log = log.dir.string();
+  run.command_line = "furrow run " + run.log + " -o " + args.out;
+  Outcome o;
+  if (log.cached) {
+    std::printf("demo: the simulated field from the cache, %s\n", run.log.c_str());
+    Prepared p = Prepare(run);
+    o = Execute(run, p);
+  } else {
+    // Not cached: render, write the log and run the pipeline on each frame as it is rendered
+    // (the next frame renders meanwhile). The frames are the ones the log holds (PNG is
+    // lossless), so a later run from the cache gives the same result.
+    std::error_code ec;
+    fs::remove(log.dir / "complete.yaml", ec);
+    const vocab::Vocabulary vocabulary = vocab::ReadVocabulary(run.vocab);
+    const auto start = Clock::now();
+    o.pipeline = std::make_unique<Pipeline>(simulator.Camera(), &vocabulary,
+                                            Settings(config::FurrowConfig{}));
+    {
+      Progress progress(simulator.size());
+      WriteSimulatedLog(
+          simulator, run.log, /*force=*/true,
+          [&](const sim::SimFrame& f) { o.pipeline->Feed(f.stereo); },
+          [&](std::size_t done) { progress.Step(done, *o.pipeline); });
+    }
+    WriteFileAtomic(log.dir / "complete.yaml", WorldYaml(simulator));
+    std::printf("demo: simulated %zu stereo pairs of the field into %s (cached for next time)\n",
+                simulator.size(), run.log.c_str());
+    Prepared p = Prepare(run);
+    o.info = std::move(p.info);
+    Conclude(p, start, &o);
+  }
+  WriteOutputs(run.out, *o.pipeline, o.info);
+  const Pipeline& pipeline = *o.pipeline;
+  std::printf("\nfurrow demo: the default field, %.0f s of stereo at %gx scale (%dx%d)\n",
+              o.info.data_s, args.scale, simulator.Camera().width, simulator.Camera().height);
+  std::printf("  distance travelled     %8.1f m\n", run::LengthM(pipeline, o.info));
+  std::printf("  keyframes              %8zu\n", pipeline.keyframes().size());
+  std::printf("  loops accepted         %8d\n", run::AcceptedLoops(pipeline));
+  std::printf("  loops rejected         %8d\n", run::RejectedLoops(pipeline));
+  if (o.info.evaluation) {
+    std::printf("  ATE without loops      %10.3f m\n", o.info.evaluation->odometry.ate.rmse);
+    std::printf("  ATE with loops         %10.3f m\n", o.info.evaluation->loops.ate.rmse);
+  }
+  std::printf("  time                   %8.0f s (%s)\n", o.info.wall_s,
+              log.cached ? "the run" : "simulation and run together");
+  std::printf("  report                 %s\n", (fs::path(args.out) / "report.html").c_str());
+  std::printf("  metrics                %s\n", (fs::path(args.out) / "metrics.json").c_str());
+  return 0;
+}
+
+std::string Joined(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i)
+    s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+
+}  // namespace
+
+Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
+  auto args = std::make_shared<RunArgs>();
+  args->command_line = Joined(argc, argv);
+  CLI::App* sub = app.add_subcommand(
+      "run", "Reconstruct a trajectory from a stereo log: odometry, loops, pose graph, report");
+  sub->add_option("log", args->log, "The log: furrow log, KITTI sequence or EuRoC folder")
+      ->required();
+  sub->add_option("-o,--output", args->out, "Output folder (created)")->required();
+  sub->add_option("--config", args->config, "YAML config (see config/README.md)");
+  sub->add_option("--vocab", args->vocab,
+                  "Vocabulary file (default: $FURROW_VOCAB or the shipped one)");
+  sub->add_option("--gt", args->gt, "Ground truth (TUM, KITTI or EuRoC csv); default: the log's");
+  sub->add_option("--align", args->align, "Alignment for ATE: none, se3, sim3, origin, posyaw")
+      ->capture_default_str();
+  sub->add_flag("--no-loops", args->no_loops, "Odometry only: no loop detection");
+  sub->add_flag("--strict", args->strict,
+                "An unreadable image is an error (default: a warning and a gap)");
+  sub->add_option("--max-ate", args->max_ate,
+                  "Exit 3 when the loop-corrected ATE RMSE exceeds this, metres");
+  sub->add_option("--max-drift-pct", args->max_drift_pct,
+                  "Exit 3 when the loop-corrected KITTI drift exceeds this, percent");
+  sub->add_option("--min-loops", args->min_loops, "Exit 3 when fewer loops than this are accepted");
+  return [args]() { return RunCommand(*args); };
+}
+
+Runner AddDemoCommand(CLI::App& app) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "demo", "Simulate the default field (cached), run the whole pipeline, print the result");
+  sub->add_option("-o,--output", args->out, "Output folder")->capture_default_str();
+  sub->add_option("--seed", args->seed, "Seed of the simulated field")->capture_default_str();
+  sub->add_option("--scale", args->scale, "Image scale of the simulation")->capture_default_str();
+  sub->add_option("--duration-s", args->duration_s, "Length of the simulated run, seconds")
+      ->capture_default_str();
+  sub->add_option("--cache", args->cache,
+                  "Folder of cached simulations (default: $FURROW_CACHE or the build folder)");
+  sub->add_option("--vocab", args->vocab, "Vocabulary file");
+  return [args]() { return DemoCommand(*args); };
+}
+
+}  // namespace furrow::apps::cli

@@ -1,0 +1,62 @@
+// What `furrow run` writes into its output folder (ARCHITECTURE.md "Files"), as strings the
+// command writes atomically: keyframes.csv, loops.csv, metrics.json, run.yaml, report.html, and
+// the final pose graph. The ledger and metrics need ground truth; without it they say so.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "furrow/apps/pipeline.hpp"
+#include "furrow/apps/run_evaluation.hpp"
+#include "furrow/config/furrow_config.hpp"
+#include "furrow/core/pose_graph.hpp"
+
+namespace furrow::apps::run {
+
+/// Facts about one run that are not in the Pipeline.
+struct RunInfo {
+  std::string input;                ///< the log as given
+  std::string kind;                 ///< dataset kind
+  std::string vocabulary;           ///< path, empty with loops off
+  std::string vocabulary_checksum;  ///< 16 hex digits, empty with loops off
+  std::string command_line;
+  config::FurrowConfig config;
+  std::size_t frames = 0;      ///< frames in the log
+  std::size_t unreadable = 0;  ///< frames whose images could not be read (gaps)
+  std::vector<std::string> warnings;
+  double wall_s = 0.0;          ///< processing wall time (reading, pipeline, final solve)
+  double data_s = 0.0;          ///< time the log spans, seconds
+  double peak_memory_mb = 0.0;  ///< resident set size at its peak
+  std::string alignment;        ///< eval alignment mode name
+  std::optional<RunEvaluation> evaluation;  ///< with ground truth
+  Trajectory ground_truth;                  ///< when given (for the report)
+};
+
+int Segments(const Pipeline& pipeline);
+/// Frames with a pose / lost by the frontend.
+std::size_t TrackedFrames(const Pipeline& pipeline);
+std::size_t LostFrames(const Pipeline& pipeline);
+int AcceptedLoops(const Pipeline& pipeline);
+/// Loops with a pose that were not accepted (odometry check or backend).
+int RejectedLoops(const Pipeline& pipeline);
+/// Ground-truth length when known, else the odometry's, metres.
+double LengthM(const Pipeline& pipeline, const RunInfo& info);
+double RealtimeFactor(const RunInfo& info);
+
+/// The graph of the final solution: keyframe nodes at their corrected poses, odometry edges and
+/// the loop edges the solution kept.
+PoseGraph FinalGraph(const Pipeline& pipeline);
+
+std::string KeyframesCsv(const Pipeline& pipeline);
+std::string LoopsCsv(const Pipeline& pipeline, const RunInfo& info);
+std::string MetricsJson(const Pipeline& pipeline, const RunInfo& info);
+/// The effective config as YAML (`furrow run --config run.yaml` reproduces the run), with the
+/// input, version, vocabulary checksum and command line as comments.
+std::string RunYaml(const RunInfo& info);
+/// report.html: one self-contained page (inline SVG, inline script, no network).
+std::string ReportHtml(const Pipeline& pipeline, const RunInfo& info);
+/// The timing table printed at the end (median, p95 per stage, real-time factor).
+std::string TimingTable(const Pipeline& pipeline, const RunInfo& info);
+
+}  // namespace furrow::apps::run

@@ -1,0 +1,82 @@
+# Process tests of `furrow run` and `furrow demo` (issue 9). Included from tests/cli/CMakeLists.txt
+# after loops_tests.cmake, whose fixtures simulate the logs: the tiny one (1 s, label unit) for
+# arguments, bad input and targets, the 60 s field (label e2e) for a real run and its report in
+# headless Chromium. Two broken copies of the tiny log are made by a fixture of their own.
+set(RUN_OUT ${CMAKE_CURRENT_BINARY_DIR}/run_out)
+set(RUN_NOIMAGES ${CMAKE_CURRENT_BINARY_DIR}/run_noimages_log)
+set(RUN_CORRUPT ${CMAKE_CURRENT_BINARY_DIR}/run_corrupt_log)
+set(RUN_FILES trajectory_odometry.txt trajectory_loops.txt keyframes.csv loops.csv graph.g2o
+              metrics.json run.yaml report.html)
+
+add_test(NAME cli.run_make_broken_logs
+         COMMAND ${CMAKE_COMMAND} -DSRC=${LOOPS_TINY} -DNO_IMAGES=${RUN_NOIMAGES}
+                 -DCORRUPT=${RUN_CORRUPT} -P ${CMAKE_CURRENT_SOURCE_DIR}/make_broken_logs.cmake)
+set_tests_properties(cli.run_make_broken_logs PROPERTIES LABELS unit FIXTURES_SETUP run_broken
+                                                         FIXTURES_REQUIRED loops_tiny)
+
+# Bad input: one line on stderr, exit 2, and no output folder.
+furrow_cli_test(run_missing_log 2 ARGS run /nonexistent/furrow-log -o ${RUN_OUT}/missing_log
+  ERR "/nonexistent/furrow-log" ERR_LINES 1 CLEAN ${RUN_OUT}/missing_log
+  NO_PATH ${RUN_OUT}/missing_log)
+furrow_cli_test(run_no_output 2 ARGS run ${LOOPS_TINY} ERR "output" ERR_LINES 1)
+furrow_cli_test(run_missing_vocab 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/missing_vocab
+  --vocab /nonexistent/voc.fvoc ERR "/nonexistent/voc.fvoc: vocabulary not found" ERR_LINES 1
+  CLEAN ${RUN_OUT}/missing_vocab NO_PATH ${RUN_OUT}/missing_vocab)
+furrow_cli_test(run_bad_config_key 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_key
+  --config ${CMAKE_CURRENT_SOURCE_DIR}/run_bad_key.yaml
+  ERR "run_bad_key.yaml:key pipeline.loop_chi: unknown key" ERR_LINES 1
+  CLEAN ${RUN_OUT}/bad_key NO_PATH ${RUN_OUT}/bad_key)
+furrow_cli_test(run_no_images 2 ARGS run ${RUN_NOIMAGES} -o ${RUN_OUT}/no_images
+  ERR "run_noimages_log" ERR_LINES 1 CLEAN ${RUN_OUT}/no_images NO_PATH ${RUN_OUT}/no_images)
+furrow_cli_test(run_corrupt_strict 2 ARGS run ${RUN_CORRUPT} -o ${RUN_OUT}/strict --strict
+  ERR "left/000005.png" ERR_LINES 1 CLEAN ${RUN_OUT}/strict NO_PATH ${RUN_OUT}/strict)
+furrow_cli_test(run_bad_align 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_align --align rigid
+  ERR "--align.*rigid" ERR_LINES 1 CLEAN ${RUN_OUT}/bad_align NO_PATH ${RUN_OUT}/bad_align)
+furrow_cli_test(run_bad_max_ate 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_max_ate --max-ate -1
+  ERR "--max-ate" ERR_LINES 1 CLEAN ${RUN_OUT}/bad_max_ate NO_PATH ${RUN_OUT}/bad_max_ate)
+
+# An unreadable image in the middle: a warning naming it, a gap, the run completes.
+furrow_cli_test(run_corrupt_gap 0 ARGS run ${RUN_CORRUPT} -o ${RUN_OUT}/gap --no-loops
+  ERR "warning: frame 5: .*left/000005.png.*treated as a gap" CLEAN ${RUN_OUT}/gap
+  OUT "10 frames \\([0-9]+ tracked, [0-9]+ lost, 1 unreadable\\)")
+
+# A whole run of the tiny log: every output file, the summary lines.
+set(files "")
+foreach(f ${RUN_FILES})
+  string(APPEND files "${RUN_OUT}/tiny/${f}|")
+endforeach()
+furrow_cli_test(run_tiny 0 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/tiny CLEAN ${RUN_OUT}/tiny
+  FILES "${files}"
+  OUT "run: 10 frames .*ATE \\(se3\\): odometry [0-9.]+ m -> with loops [0-9.]+ m.*real-time factor.*metrics: .*metrics.json")
+
+# Targets for users' accuracy tests: missed -> exit 3 with one line; met -> exit 0.
+furrow_cli_test(run_max_ate_missed 3 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/max_ate --no-loops
+  --max-ate 0.000001 ERR "target missed: ATE [0-9.]+ m > --max-ate 1e-06 m" ERR_LINES 1)
+furrow_cli_test(run_max_ate_met 0 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/max_ate_met --no-loops
+  --max-ate 1)
+furrow_cli_test(run_min_loops_missed 3 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/min_loops
+  --min-loops 1 ERR "target missed: 0 loops accepted < --min-loops 1" ERR_LINES 1)
+furrow_cli_test(run_drift_uncheckable 3 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/drift --no-loops
+  --max-drift-pct 1 ERR "--max-drift-pct cannot be checked" ERR_LINES 1)
+furrow_cli_test(demo_help 0 ARGS demo --help OUT "--cache.*--vocab")
+
+foreach(t run_no_output run_missing_vocab run_bad_config_key run_bad_align run_bad_max_ate
+          run_tiny run_max_ate_missed run_max_ate_met run_min_loops_missed run_drift_uncheckable)
+  set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED loops_tiny)
+endforeach()
+foreach(t run_no_images run_corrupt_strict run_corrupt_gap)
+  set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED "loops_tiny;run_broken")
+endforeach()
+
+# The 60 s field: loops close, the targets hold, the report loads in a real browser.
+furrow_cli_test(run_field 0 ARGS run ${LOOPS_FIELD} -o ${RUN_OUT}/field --min-loops 1
+  --max-ate 0.1 CLEAN ${RUN_OUT}/field
+  OUT "loops: [0-9]+ candidates verified, [1-9][0-9]* accepted.*accepted loops: [0-9]+ helpful, [0-9]+ neutral, 0 harmful")
+set_tests_properties(cli.run_field PROPERTIES LABELS e2e FIXTURES_REQUIRED loops_field
+                                              FIXTURES_SETUP run_field TIMEOUT 600)
+add_test(NAME cli.run_report_chromium
+         COMMAND ${CMAKE_COMMAND} -DREPORT=${RUN_OUT}/field/report.html -DMIN_SVG=4
+                 -DPROFILE=${RUN_OUT}/chromium-profile
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report.cmake)
+set_tests_properties(cli.run_report_chromium PROPERTIES LABELS e2e FIXTURES_REQUIRED run_field
+                                                        SKIP_REGULAR_EXPRESSION "SKIP: ")
