@@ -80,3 +80,21 @@ add_test(NAME cli.run_report_chromium
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_report.cmake)
 set_tests_properties(cli.run_report_chromium PROPERTIES LABELS e2e FIXTURES_REQUIRED run_field
                                                         SKIP_REGULAR_EXPRESSION "SKIP: ")
+
+# Real images: the EuRoC micro sequence (95 frames, the vehicle almost still), its cam0 ground
+# truth; the run completes with every frame tracked.
+set(EUROC ${SHARED_DATA}/stereo/euroc_micro_V101)
+furrow_cli_test(run_euroc_real 0 ARGS run ${EUROC} -o ${RUN_OUT}/euroc
+  --gt ${EUROC}/V101_leftcam_groundtruth.txt --gt-frame cam0 CLEAN ${RUN_OUT}/euroc
+  OUT "run: 95 frames \\(95 tracked, 0 lost, 0 unreadable\\).*ATE \\(se3\\): odometry 0\\.00[0-9]+ m"
+  REQUIRES ${EUROC})
+
+# furrow demo on a tiny field (its own cache folder): the table, then the cache is used.
+set(DEMO_CACHE ${CMAKE_CURRENT_BINARY_DIR}/demo_cache)
+furrow_cli_test(demo_tiny 0 ARGS demo -o ${RUN_OUT}/demo --cache ${DEMO_CACHE} --scale 0.25
+  --duration-s 2 CLEAN ${DEMO_CACHE}
+  OUT "simulated 20 stereo pairs.*distance travelled .*ATE without loops .*ATE with loops .*report .*report.html")
+furrow_cli_test(demo_tiny_cached 0 ARGS demo -o ${RUN_OUT}/demo2 --cache ${DEMO_CACHE} --scale 0.25
+  --duration-s 2 OUT "from the cache")
+set_tests_properties(cli.demo_tiny PROPERTIES FIXTURES_SETUP demo_cache)
+set_tests_properties(cli.demo_tiny_cached PROPERTIES FIXTURES_REQUIRED demo_cache)

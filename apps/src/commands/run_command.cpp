@@ -40,7 +40,7 @@ using Clock = std::chrono::steady_clock;
 constexpr int kMissedTarget = 3;
 
 struct RunArgs {
-  std::string log, out, config, vocab, gt, align = "se3";
+  std::string log, out, config, vocab, gt, gt_frame = "body", calib, align = "se3";
   bool no_loops = false, strict = false;
   std::optional<double> max_ate, max_drift_pct;
   std::optional<int> min_loops;
@@ -121,6 +121,8 @@ Prepared Prepare(const RunArgs& args) {
   DatasetOptions options;
   options.config = p.config.dataset;
   options.ground_truth = args.gt;
+  options.ground_truth_frame = ParseGroundTruthFrame(args.gt_frame);
+  options.calibration = args.calib;
   p.dataset = OpenDataset(args.log, options);
   if (p.dataset->Size() == 0) throw InputError(args.log, "", "holds no frames");
   if ((args.max_ate || args.max_drift_pct) && !p.dataset->GroundTruth()) {
@@ -418,6 +420,10 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
   sub->add_option("--vocab", args->vocab,
                   "Vocabulary file (default: $FURROW_VOCAB or the shipped one)");
   sub->add_option("--gt", args->gt, "Ground truth (TUM, KITTI or EuRoC csv); default: the log's");
+  sub->add_option("--gt-frame", args->gt_frame,
+                  "EuRoC: frame of the --gt csv, body (EuRoC's own) or cam0 (the left camera)")
+      ->capture_default_str();
+  sub->add_option("--calib", args->calib, "Camera file replacing the log's own calibration");
   sub->add_option("--align", args->align, "Alignment for ATE: none, se3, sim3, origin, posyaw")
       ->capture_default_str();
   sub->add_flag("--no-loops", args->no_loops, "Odometry only: no loop detection");
