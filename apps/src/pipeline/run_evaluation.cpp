@@ -2,9 +2,11 @@
 #include "furrow/apps/run_evaluation.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <thread>
 
 namespace furrow::apps {
 namespace {
@@ -93,7 +95,7 @@ const char* Verdict(double ate_with, double ate_without, const PipelineConfig& c
 RunEvaluation EvaluateRun(const Pipeline& pipeline, const Trajectory& ground_truth,
                           const std::vector<std::optional<Pose>>& gt_frames,
                           const eval::EvalConfig& eval_config,
-                          const LoopMetricsConfig& metrics_config) {
+                          const LoopMetricsConfig& metrics_config, unsigned threads) {
   RunEvaluation out;
   const Trajectory corrected = pipeline.Trajectory();
   out.odometry = eval::Evaluate(ground_truth, pipeline.OdometryTrajectory(), eval_config);
@@ -116,19 +118,36 @@ RunEvaluation EvaluateRun(const Pipeline& pipeline, const Trajectory& ground_tru
     const auto& q = keyframes[static_cast<std::size_t>(c.result.query_id)].T_w_c;
     const auto& m = keyframes[static_cast<std::size_t>(c.result.match_id)].T_w_c;
     if (q && m) entry.check = CheckDetection(*q, *m, true, c.result.T_m_q, metrics_config);
-    if (entry.accepted) {
-      entry.ate_with = ate_final;
-      PoseGraph solution;
-      pipeline.optimizer().OptimizeWithout(c.edge_id, solution);
-      entry.ate_without =
-          AteRmse(ground_truth, pipeline.FrameTrajectory(NodePoses(solution)), eval_config);
-    } else {
-      entry.ate_without = ate_final;
-      entry.ate_with = AteHadItBeenAccepted(pipeline, c, ground_truth, eval_config);
-    }
-    entry.verdict = Verdict(entry.ate_with, entry.ate_without, pipeline.settings().pipeline);
     out.ledger.push_back(std::move(entry));
   }
+  // One re-optimisation per ledger entry, independent of each other: spread over threads.
+  std::atomic<std::size_t> next{0};
+  const auto work = [&]() {
+    for (std::size_t k = next++; k < out.ledger.size(); k = next++) {
+      LedgerEntry& entry = out.ledger[k];
+      const LoopCandidate& c = loops[entry.loop];
+      if (entry.accepted) {
+        entry.ate_with = ate_final;
+        PoseGraph solution;
+        pipeline.optimizer().OptimizeWithout(c.edge_id, solution);
+        entry.ate_without =
+            AteRmse(ground_truth, pipeline.FrameTrajectory(NodePoses(solution)), eval_config);
+      } else {
+        entry.ate_without = ate_final;
+        entry.ate_with = AteHadItBeenAccepted(pipeline, c, ground_truth, eval_config);
+      }
+      entry.verdict = Verdict(entry.ate_with, entry.ate_without, pipeline.settings().pipeline);
+    }
+  };
+  const unsigned n =
+      std::max(1u, std::min(threads == 0 ? std::thread::hardware_concurrency() : threads,
+                            static_cast<unsigned>(out.ledger.size())));
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < n; ++t)
+    workers.emplace_back(work);
+  work();
+  for (std::thread& w : workers)
+    w.join();
   out.detected = EvaluateLoops(keyframes, detected, metrics_config);
   out.accepted = EvaluateLoops(keyframes, accepted, metrics_config);
   return out;

@@ -38,10 +38,12 @@ struct RunEvaluation {
 /// it is larger by that much, else neutral.
 const char* Verdict(double ate_with, double ate_without, const PipelineConfig& config);
 
-/// `gt_frames[i]` is the ground truth of frame index i (nullopt where not covered).
+/// `gt_frames[i]` is the ground truth of frame index i (nullopt where not covered). The ledger's
+/// re-optimisations run on `threads` threads (0: one per hardware thread); the result does not
+/// depend on it.
 RunEvaluation EvaluateRun(const Pipeline& pipeline, const Trajectory& ground_truth,
                           const std::vector<std::optional<Pose>>& gt_frames,
                           const eval::EvalConfig& eval_config,
-                          const LoopMetricsConfig& metrics_config);
+                          const LoopMetricsConfig& metrics_config, unsigned threads = 0);
 
 }  // namespace furrow::apps
