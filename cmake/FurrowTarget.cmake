@@ -27,15 +27,27 @@ endfunction()
 # furrow_test(<name> SOURCES ... DEPS ... [LABEL unit|e2e]): a GTest executable discovered by
 # CTest. Tests run from the repository root so that ../shared/data resolves as the project's docs
 # say. LABEL defaults to `unit`; the sanitizer pass of `./furrow.sh test` runs the `unit` label,
-# so long end-to-end tests (rendering, whole runs) are labelled `e2e`.
+# so long end-to-end tests (rendering, whole runs) are labelled `e2e`; a sanitizer build does not
+# build them by default and registers none of their tests.
 function(furrow_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
   endif()
-  add_executable(${name} ${ARG_SOURCES})
+  set(skip_e2e FALSE)
+  if(FURROW_SANITIZE AND ARG_LABEL STREQUAL "e2e")
+    set(skip_e2e TRUE)
+  endif()
+  if(skip_e2e)
+    add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   furrow_target_settings(${name})
+  if(skip_e2e)
+    return()
+  endif()
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
                        PROPERTIES LABELS ${ARG_LABEL}
                                   ENVIRONMENT "FURROW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
