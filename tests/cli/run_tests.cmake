@@ -98,3 +98,20 @@ furrow_cli_test(demo_tiny_cached 0 ARGS demo -o ${RUN_OUT}/demo2 --cache ${DEMO_
   --duration-s 2 OUT "from the cache")
 set_tests_properties(cli.demo_tiny PROPERTIES FIXTURES_SETUP demo_cache)
 set_tests_properties(cli.demo_tiny_cached PROPERTIES FIXTURES_REQUIRED demo_cache)
+
+# KITTI input (the tiny log laid out as a KITTI sequence): KITTI trajectories as well, one pose
+# for every frame (lost frames hold the last pose) so that line numbers stay frame indices.
+set(RUN_KITTI ${CMAKE_CURRENT_BINARY_DIR}/run_kitti_seq)
+add_test(NAME cli.run_make_kitti_log
+         COMMAND ${CMAKE_COMMAND} -DSRC=${LOOPS_TINY} -DDST=${RUN_KITTI}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_kitti_log.cmake)
+set_tests_properties(cli.run_make_kitti_log PROPERTIES LABELS unit FIXTURES_SETUP run_kitti
+                                                       FIXTURES_REQUIRED loops_tiny)
+furrow_cli_test(run_kitti 0 ARGS run ${RUN_KITTI} -o ${RUN_OUT}/kitti --gt ${RUN_KITTI}/poses.tum
+  CLEAN ${RUN_OUT}/kitti OUT "run: 10 frames .*ATE \\(se3\\)"
+  FILES "${RUN_OUT}/kitti/trajectory_loops.kitti|${RUN_OUT}/kitti/trajectory_odometry.kitti")
+set_tests_properties(cli.run_kitti PROPERTIES FIXTURES_REQUIRED "loops_tiny;run_kitti"
+                                              FIXTURES_SETUP run_kitti_out)
+furrow_cli_test(run_kitti_every_frame 0 ARGS eval ${RUN_OUT}/kitti/trajectory_odometry.kitti
+  ${RUN_OUT}/kitti/trajectory_loops.kitti --json OUT "\"matched\": 10,")
+set_tests_properties(cli.run_kitti_every_frame PROPERTIES FIXTURES_REQUIRED run_kitti_out)

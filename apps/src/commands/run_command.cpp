@@ -154,6 +154,20 @@ PipelineSettings Settings(const config::FurrowConfig& c) {
   return s;
 }
 
+/// KITTI files pair poses with frames by line number: one pose for every frame of the log, a
+/// frame without a pose (lost, unreadable) holding the last pose before it (the first pose for
+/// frames before it).
+Trajectory EveryFrame(const Pipeline& pipeline, const Trajectory& with_pose) {
+  Trajectory out;
+  if (with_pose.empty()) return out;
+  std::size_t next = 0;  // with_pose holds the frames with a pose, in frame order
+  for (const FrameRecord& f : pipeline.frames()) {
+    if (f.T_w_c_odometry) ++next;
+    out.push_back({f.t_s, with_pose[next == 0 ? 0 : next - 1].pose});
+  }
+  return out;
+}
+
 void WriteOutputs(const std::string& dir, const Pipeline& pipeline, const run::RunInfo& info) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -163,9 +177,9 @@ void WriteOutputs(const std::string& dir, const Pipeline& pipeline, const run::R
                   TrajectoryFormat::kTum);
   WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(), TrajectoryFormat::kTum);
   if (info.kind == "kitti") {
-    WriteTrajectory(out / "trajectory_odometry.kitti", pipeline.OdometryTrajectory(),
-                    TrajectoryFormat::kKitti);
-    WriteTrajectory(out / "trajectory_loops.kitti", pipeline.Trajectory(),
+    WriteTrajectory(out / "trajectory_odometry.kitti",
+                    EveryFrame(pipeline, pipeline.OdometryTrajectory()), TrajectoryFormat::kKitti);
+    WriteTrajectory(out / "trajectory_loops.kitti", EveryFrame(pipeline, pipeline.Trajectory()),
                     TrajectoryFormat::kKitti);
   }
   WriteFileAtomic(out / "keyframes.csv", run::KeyframesCsv(pipeline));
