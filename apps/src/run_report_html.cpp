@@ -423,6 +423,21 @@ std::string ReportHtml(const Pipeline& pipeline, const RunInfo& info) {
     fact("ATE RMSE", Fixed(info.evaluation->odometry.ate.rmse, 4) + " m odometry &rarr; " +
                          Fixed(info.evaluation->loops.ate.rmse, 4) + " m with loops");
   }
+  if (info.evaluation) {
+    const auto pct = [](const std::optional<double>& v) {
+      return v ? Fixed(100.0 * *v, 1) + " %" : std::string("n/a");
+    };
+    const LoopMetrics& d = info.evaluation->detected;
+    const LoopMetrics& a = info.evaluation->accepted;
+    fact("loop detector (as furrow loops)",
+         std::to_string(d.detections) + " detections, " + std::to_string(d.correct) + " correct, " +
+             std::to_string(d.wrong) + " wrong: precision " + pct(d.precision) + ", recall " +
+             pct(d.recall) + " of " + std::to_string(d.revisit_keyframes) +
+             " revisiting keyframes");
+    fact("accepted loops", std::to_string(a.correct) + " correct, " + std::to_string(a.wrong) +
+                               " wrong: precision " + pct(a.precision) + ", recall " +
+                               pct(a.recall));
+  }
   fact("vocabulary", info.vocabulary.empty()
                          ? "none (loops off)"
                          : Html(info.vocabulary) + " (checksum " + info.vocabulary_checksum + ")");

@@ -115,3 +115,14 @@ set_tests_properties(cli.run_kitti PROPERTIES FIXTURES_REQUIRED "loops_tiny;run_
 furrow_cli_test(run_kitti_every_frame 0 ARGS eval ${RUN_OUT}/kitti/trajectory_odometry.kitti
   ${RUN_OUT}/kitti/trajectory_loops.kitti --json OUT "\"matched\": 10,")
 set_tests_properties(cli.run_kitti_every_frame PROPERTIES FIXTURES_REQUIRED run_kitti_out)
+
+# metrics.json is valid JSON with every key issue 9 names (the tiny run and the field run).
+add_test(NAME cli.run_tiny_metrics
+         COMMAND ${CMAKE_COMMAND} -DMETRICS=${RUN_OUT}/tiny/metrics.json
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_metrics.cmake)
+set_tests_properties(cli.run_tiny_metrics PROPERTIES LABELS unit FIXTURES_REQUIRED run_tiny_out)
+set_tests_properties(cli.run_tiny PROPERTIES FIXTURES_SETUP run_tiny_out)
+add_test(NAME cli.run_field_metrics
+         COMMAND ${CMAKE_COMMAND} -DMETRICS=${RUN_OUT}/field/metrics.json -DMIN_LEDGER=1
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_metrics.cmake)
+set_tests_properties(cli.run_field_metrics PROPERTIES LABELS e2e FIXTURES_REQUIRED run_field)
