@@ -1,12 +1,15 @@
 // furrow_odometry_run: runs frontend::Odometry over a dataset (furrow log, KITTI or EuRoC
 // folder) or over frames rendered in memory by the simulator, writes the tracked frames' T_w_c
 // as a TUM trajectory, and prints per-stage timing (median, p95), tracking counts and, when the
-// input has ground truth for every frame and tracking never failed, the KITTI drift.
+// input has ground truth for every frame and tracking never failed, the KITTI drift. The stage
+// times are wall times; "total per frame (cpu)" is the process CPU time of Track (all threads),
+// which holds on a machine shared with other work.
 //   furrow_odometry_run LOG OUT.txt [--frames N]
 //   furrow_odometry_run sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <memory>
 #include <optional>
@@ -64,6 +67,12 @@ struct Tally {
   int segments = 0;
 };
 
+double ProcessCpuMs() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
+
 void AddTimes(const furrow::frontend::TrackResult& r, furrow::StageTimer* timer) {
   timer->Add("extraction (left)", r.times.extract_left);
   timer->Add("extraction (right)", r.times.extract_right);
@@ -91,8 +100,11 @@ int Run(const std::string& spec, const std::string& out, std::size_t max_frames)
   const std::size_t n = std::min(source.Size(), max_frames);
   for (std::size_t i = 0; i < n; ++i) {
     const StereoFrame frame = source.Frame(i);
+    const double cpu0 = ProcessCpuMs();
     const furrow::frontend::TrackResult r = odometry.Track(frame);
+    const double cpu_ms = ProcessCpuMs() - cpu0;
     AddTimes(r, &timer);
+    timer.Add("total per frame (cpu)", cpu_ms);
     ++tally.frames;
     tally.features += static_cast<std::size_t>(r.counts.features_left);
     tally.stereo += static_cast<std::size_t>(r.counts.stereo_matches);

@@ -19,10 +19,11 @@ enum class WarpModel {
 };
 
 struct AlignOptions {
-  int half_window = 5;     ///< patch half size, pixels (patch is 2 h + 1 square)
-  int iterations = 10;     ///< Lucas-Kanade iterations at most
-  double min_ncc = 0.8;    ///< normalised cross-correlation the aligned patch must reach
-  double max_shift = 2.0;  ///< allowed distance of the centre from the start, pixels
+  int half_window = 5;         ///< patch half size, pixels (patch is 2 h + 1 square)
+  int iterations = 10;         ///< Lucas-Kanade iterations at most
+  double min_update_px = 0.0;  ///< stop once an update moves the centre less, pixels
+  double min_ncc = 0.8;        ///< normalised cross-correlation the aligned patch must reach
+  double max_shift = 2.0;      ///< allowed distance of the centre from the start, pixels
   WarpModel model = WarpModel::kTranslation;
   double initial_scale = 1.0;  ///< starting scale of the warp (predicted zoom)
   bool remove_ramp = false;    ///< also ignore a linear brightness gradient across the patch

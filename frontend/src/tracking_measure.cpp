@@ -23,6 +23,8 @@ AlignOptions TemporalOptions(const TrackingConfig& tracking, double scale, doubl
   options.model = tracking.align_homography ? WarpModel::kHomography : WarpModel::kAffine;
   options.initial_scale = scale;
   options.remove_ramp = tracking.align_remove_ramp;
+  options.min_update_px = tracking.align_min_update_px;
+  options.iterations = tracking.align_iterations;
   return options;
 }
 
@@ -33,6 +35,7 @@ AlignOptions StereoOptions(const TrackingConfig& tracking) {
   options.max_shift = tracking.align_max_shift_px;
   options.model = WarpModel::kHorizontal;
   options.remove_ramp = tracking.align_remove_ramp;
+  options.min_update_px = tracking.align_min_update_px;
   return options;
 }
 

@@ -92,6 +92,34 @@ TEST(AlignPatch, AffineAndHomographyFollowAZoom) {
   }
 }
 
+// The tracker stops once an update moves the centre by under 0.01 px and caps the homography at
+// 5 iterations (tracking_measure.cpp): the result stays within 0.01 px of a full run.
+TEST(AlignPatch, EarlyStopAndIterationCapStayCloseToTheFullRun) {
+  const cv::Mat ref = Texture();
+  const Eigen::Vector2d t(-0.7, 0.4);
+  const cv::Mat cur = Warped(1.08 * Eigen::Matrix2d::Identity(), t, kPoint);
+  const cv::Mat right = Warped(Eigen::Matrix2d::Identity(), Eigen::Vector2d(-3.3, 0.0), kPoint);
+  for (const WarpModel model : {WarpModel::kHomography, WarpModel::kHorizontal}) {
+    const bool stereo = model == WarpModel::kHorizontal;
+    const Eigen::Vector2d truth = kPoint + (stereo ? Eigen::Vector2d(-3.3, 0.0) : t);
+    const Eigen::Vector2d start =
+        truth + (stereo ? Eigen::Vector2d(1.3, 0.0) : Eigen::Vector2d(0.6, 0.5));
+    AlignOptions options;
+    options.half_window = 6;
+    options.model = model;
+    options.remove_ramp = true;
+    options.initial_scale = stereo ? 1.0 : 1.05;
+    options.iterations = 30;
+    const auto full = AlignPatch(ref, kPoint, stereo ? right : cur, start, options);
+    options.min_update_px = 0.01;
+    options.iterations = stereo ? 10 : 5;
+    const auto fast = AlignPatch(ref, kPoint, stereo ? right : cur, start, options);
+    ASSERT_TRUE(full.has_value() && fast.has_value()) << static_cast<int>(model);
+    EXPECT_LT((*fast - *full).norm(), 0.01) << static_cast<int>(model);
+    EXPECT_LT((*fast - truth).norm(), 0.05) << static_cast<int>(model);
+  }
+}
+
 TEST(AlignPatch, IgnoresGainOffsetAndAnIlluminationRamp) {
   const cv::Mat ref = Texture();
   const Eigen::Vector2d t(0.4, 0.3);

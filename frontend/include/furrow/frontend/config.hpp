@@ -43,6 +43,11 @@ struct TrackingConfig {
   double align_min_ncc = 0.8;        ///< aligned patches must correlate at least this much
   double align_max_shift_px = 2.0;   ///< alignment may move a match this far (x scale^octave)
   double align_sigma_px = 0.3;       ///< std. dev. of an aligned position, pixels
+  int align_iterations = 5;          ///< Gauss-Newton steps of a frame-to-keyframe alignment at
+                                     ///< most (the homography's shape converges slowly: 5 give
+                                     ///< the simulator the same drift as 10, at half the cost)
+  double align_min_update_px = 0.01;  ///< an alignment stops once a step moves the patch centre
+                                      ///< less than this, pixels (0: always run every step)
   double pixel_sigma_px = 1.0;  ///< std. dev. of a keypoint position at octave 0 (x scale^octave)
   double disparity_sigma_px = 0.3;  ///< std. dev. of an aligned stereo disparity, pixels
   double outlier_chi2 = 7.815;      ///< chi-square (3 DoF, 95 %) above which a match is an outlier
