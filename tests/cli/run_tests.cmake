@@ -88,6 +88,7 @@ furrow_cli_test(run_euroc_real 0 ARGS run ${EUROC} -o ${RUN_OUT}/euroc
   --gt ${EUROC}/V101_leftcam_groundtruth.txt --gt-frame cam0 CLEAN ${RUN_OUT}/euroc
   OUT "run: 95 frames \\(95 tracked, 0 lost, 0 unreadable\\).*ATE \\(se3\\): odometry 0\\.00[0-9]+ m"
   REQUIRES ${EUROC})
+set_tests_properties(cli.run_euroc_real PROPERTIES LABELS e2e)  # minutes under ASan (Debug)
 
 # furrow demo on a tiny field (its own cache folder): the table, then the cache is used.
 set(DEMO_CACHE ${CMAKE_CURRENT_BINARY_DIR}/demo_cache)
