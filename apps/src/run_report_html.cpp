@@ -11,35 +11,13 @@
 
 #include "furrow/apps/svg.hpp"
 #include "furrow/eval/alignment.hpp"
+#include "loops_report.hpp"
 #include "run_outputs.hpp"
 
 namespace furrow::apps::run {
 namespace {
 
 constexpr double kPlotW = 760.0, kPlotH = 520.0, kMargin = 56.0;
-
-std::string Html(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string Fixed(double v, int digits) {
   if (!std::isfinite(v)) return "&ndash;";
@@ -274,31 +252,22 @@ std::string LoopErrorsSvg(const Pipeline& pipeline, const RunEvaluation& e) {
 }
 
 std::string StatusHistogramSvg(const Pipeline& pipeline) {
-  constexpr std::array<loop::LoopStatus, 8> kStatuses = {
-      loop::LoopStatus::kLoopDetected,
-      loop::LoopStatus::kCloseMatchesOnly,
-      loop::LoopStatus::kNoDbResults,
-      loop::LoopStatus::kLowNssFactor,
-      loop::LoopStatus::kLowScores,
-      loop::LoopStatus::kNoGroups,
-      loop::LoopStatus::kNoTemporalConsistency,
-      loop::LoopStatus::kNoGeometricalConsistency};
-  std::array<int, 8> counts{};
-  for (const loop::LoopResult& r : pipeline.detections())
-    for (std::size_t i = 0; i < kStatuses.size(); ++i)
-      if (r.status == kStatuses[i]) ++counts[i];
-  const int top = std::max(1, *std::max_element(counts.begin(), counts.end()));
+  const std::vector<std::pair<std::string, int>> counts =
+      loops::StatusCounts(pipeline.detections());
+  int top = 1;
+  for (const auto& [name, n] : counts)
+    top = std::max(top, n);
   constexpr double kRow = 26.0, kLabel = 250.0, kBar = 420.0;
   SvgWriter svg(kLabel + kBar + 80, 30 + 8 * kRow);
   svg.Rect(0, 0, kLabel + kBar + 80, 30 + 8 * kRow, {"none", 1.0, "white", ""});
-  for (std::size_t i = 0; i < kStatuses.size(); ++i) {
+  for (std::size_t i = 0; i < counts.size(); ++i) {
+    const auto& [name, n] = counts[i];
     const double y = 20 + static_cast<double>(i) * kRow;
-    svg.Text(kLabel - 8, y + 14, loop::ToString(kStatuses[i]), {11.0, "end", "#222", false, 0.0});
-    const double w = kBar * counts[i] / top;
+    svg.Text(kLabel - 8, y + 14, name, {11.0, "end", "#222", false, 0.0});
+    const double w = kBar * n / top;
     svg.Rect(kLabel, y + 2, std::max(w, 0.5), kRow - 8,
              {"none", 1.0, i == 0 ? "#1a9850" : "#6b8fb5", ""});
-    svg.Text(kLabel + w + 6, y + 14, std::to_string(counts[i]),
-             {11.0, "start", "#222", false, 0.0});
+    svg.Text(kLabel + w + 6, y + 14, std::to_string(n), {11.0, "start", "#222", false, 0.0});
   }
   return svg.Finish();
 }
@@ -355,7 +324,7 @@ void LedgerTable(std::ostringstream& h, const Pipeline& pipeline, const RunInfo&
       << (e ? Fixed(e->ate_without, 4) : "&ndash;") << "</td><td>" << Fixed(c.correction_m, 3)
       << "</td><td>" << Fixed(c.chi2, 2) << "</td><td>" << c.result.inliers << "</td><td>"
       << (e && e->check.evaluated ? Fixed(100.0 * e->check.translation_error_m, 2) : "&ndash;")
-      << "</td><td>" << Html(c.reason) << "</td></tr>\n";
+      << "</td><td>" << XmlEscape(c.reason) << "</td></tr>\n";
   }
   h << "</tbody></table>\n";
 }
@@ -404,12 +373,12 @@ constexpr const char* kScript = R"(
 std::string ReportHtml(const Pipeline& pipeline, const RunInfo& info) {
   std::ostringstream h;
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>furrow run: "
-    << Html(info.input) << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n";
-  h << "<h1>furrow run: " << Html(info.input) << "</h1>\n<table class=\"summary\"><tbody>\n";
+    << XmlEscape(info.input) << "</title>\n<style>" << kStyle << "</style></head>\n<body>\n";
+  h << "<h1>furrow run: " << XmlEscape(info.input) << "</h1>\n<table class=\"summary\"><tbody>\n";
   const auto fact = [&](const std::string& k, const std::string& v) {
     h << "<tr><td>" << k << "</td><td>" << v << "</td></tr>\n";
   };
-  fact("input", Html(info.input) + " (" + Html(info.kind) + ")");
+  fact("input", XmlEscape(info.input) + " (" + XmlEscape(info.kind) + ")");
   fact("frames", std::to_string(info.frames) + " (" + std::to_string(TrackedFrames(pipeline)) +
                      " tracked, " + std::to_string(LostFrames(pipeline)) + " lost, " +
                      std::to_string(info.unreadable) + " unreadable)");
@@ -438,14 +407,14 @@ std::string ReportHtml(const Pipeline& pipeline, const RunInfo& info) {
                                " wrong: precision " + pct(a.precision) + ", recall " +
                                pct(a.recall));
   }
-  fact("vocabulary", info.vocabulary.empty()
-                         ? "none (loops off)"
-                         : Html(info.vocabulary) + " (checksum " + info.vocabulary_checksum + ")");
+  fact("vocabulary", info.vocabulary.empty() ? "none (loops off)"
+                                             : XmlEscape(info.vocabulary) + " (checksum " +
+                                                   info.vocabulary_checksum + ")");
   fact("real-time factor", Fixed(RealtimeFactor(info), 2) + " (" + Fixed(info.wall_s, 1) +
                                " s for " + Fixed(info.data_s, 1) + " s of data)");
   h << "</tbody></table>\n";
   for (const std::string& w : info.warnings)
-    h << "<p class=\"warning\">warning: " << Html(w) << "</p>\n";
+    h << "<p class=\"warning\">warning: " << XmlEscape(w) << "</p>\n";
   if (info.evaluation) {
     h << "<h2>Error with and without loops</h2>\n";
     MetricsTable(h, *info.evaluation, info.alignment);
@@ -477,11 +446,11 @@ std::string ReportHtml(const Pipeline& pipeline, const RunInfo& info) {
   h << "<h2>Timings</h2>\n<table><thead><tr><th>stage</th><th>count</th><th>median "
        "[ms]</th><th>p95 [ms]</th><th>total [s]</th></tr></thead><tbody>\n";
   for (const StageStats& s : pipeline.timer().Stats()) {
-    h << "<tr><td>" << Html(s.stage) << "</td><td>" << s.count << "</td><td>"
+    h << "<tr><td>" << XmlEscape(s.stage) << "</td><td>" << s.count << "</td><td>"
       << Fixed(s.median_ms, 2) << "</td><td>" << Fixed(s.p95_ms, 2) << "</td><td>"
       << Fixed(s.total_ms / 1000.0, 2) << "</td></tr>\n";
   }
-  h << "</tbody></table>\n<h2>Configuration (run.yaml)</h2>\n<pre>" << Html(RunYaml(info))
+  h << "</tbody></table>\n<h2>Configuration (run.yaml)</h2>\n<pre>" << XmlEscape(RunYaml(info))
     << "</pre>\n<script>" << kScript << "</script>\n</body></html>\n";
   return h.str();
 }

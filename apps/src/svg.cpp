@@ -22,29 +22,6 @@ std::string Num(double v) {
   return buffer;
 }
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 std::string Attributes(const SvgStyle& style) {
   std::string a = " stroke=\"" + style.stroke + "\" fill=\"" + style.fill + "\"";
   if (style.stroke != "none") a += " stroke-width=\"" + Num(style.stroke_width) + "\"";
@@ -195,6 +172,29 @@ void DrawColourBar(SvgWriter& svg, double x, double y, double max_error, const s
 
 }  // namespace
 
+std::string XmlEscape(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
 SvgWriter::SvgWriter(double width_px, double height_px) : width_(width_px), height_(height_px) {}
 
 void SvgWriter::Rect(double x, double y, double w, double h, const SvgStyle& style) {
@@ -228,7 +228,7 @@ void SvgWriter::Text(double x, double y, const std::string& text, const SvgTextS
   if (style.rotate_deg != 0.0) {
     body_ += " transform=\"rotate(" + Num(style.rotate_deg) + " " + Num(x) + " " + Num(y) + ")\"";
   }
-  body_ += ">" + Escape(text) + "</text>\n";
+  body_ += ">" + XmlEscape(text) + "</text>\n";
 }
 
 void SvgWriter::GradientRect(double x, double y, double w, double h,

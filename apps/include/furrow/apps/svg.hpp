@@ -25,6 +25,9 @@ struct SvgTextStyle {
   double rotate_deg = 0.0;  ///< about the anchor point
 };
 
+/// Text with &, <, > and " escaped for XML and HTML.
+std::string XmlEscape(const std::string& text);
+
 class SvgWriter {
  public:
   SvgWriter(double width_px, double height_px);
