@@ -70,10 +70,15 @@ endforeach()
 
 # The 60 s field: loops close, the targets hold, the report loads in a real browser.
 furrow_cli_test(run_field 0 ARGS run ${LOOPS_FIELD} -o ${RUN_OUT}/field --min-loops 1
-  --max-ate 0.1 CLEAN ${RUN_OUT}/field
+  --max-ate 0.1 --max-drift-pct 1 CLEAN ${RUN_OUT}/field
   OUT "loops: [0-9]+ candidates verified, [1-9][0-9]* accepted.*accepted loops: [0-9]+ helpful, [0-9]+ neutral, 0 harmful")
 set_tests_properties(cli.run_field PROPERTIES LABELS e2e FIXTURES_REQUIRED loops_field
                                               FIXTURES_SETUP run_field TIMEOUT 600)
+furrow_cli_test(run_field_drift_missed 3 ARGS run ${LOOPS_FIELD} -o ${RUN_OUT}/field_drift
+  --no-loops --max-drift-pct 0.001
+  ERR "target missed: KITTI drift [0-9.]+ % > --max-drift-pct 0.001 %" ERR_LINES 1)
+set_tests_properties(cli.run_field_drift_missed PROPERTIES LABELS e2e
+                                                           FIXTURES_REQUIRED loops_field)
 add_test(NAME cli.run_report_chromium
          COMMAND ${CMAKE_COMMAND} -DREPORT=${RUN_OUT}/field/report.html -DMIN_SVG=4
                  -DPROFILE=${RUN_OUT}/chromium-profile
