@@ -97,9 +97,9 @@ std::pair<Pose, Matrix6d> ComposeOdometry(
   return {T, cov};
 }
 
-LoopCheck CheckLoopAgainstOdometry(const std::vector<std::optional<frontend::OdometryEdge>>& edges,
-                                   std::int64_t m, std::int64_t q, const Pose& T_m_q,
-                                   const Matrix6d& information, const PipelineConfig& config) {
+LoopCheck CheckLoopWithOdometry(const std::vector<std::optional<frontend::OdometryEdge>>& edges,
+                                std::int64_t m, std::int64_t q, const Pose& T_m_q,
+                                const Matrix6d& information, const PipelineConfig& config) {
   const auto [T_odo, cov_odo] = ComposeOdometry(edges, m, q);
   LoopCheck out;
   const Vector6d e = frontend::TangentError(T_odo, T_m_q);
@@ -222,8 +222,8 @@ void Pipeline::HandleLoop(const loop::LoopResult& result) {
   const KeyframeNode& km = keyframes_[static_cast<std::size_t>(m)];
   const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(q)];
   if (km.segment == kq.segment) {
-    const LoopCheck check = CheckLoopAgainstOdometry(edges_, m, q, result.T_m_q, result.information,
-                                                     settings_.pipeline);
+    const LoopCheck check =
+        CheckLoopWithOdometry(edges_, m, q, result.T_m_q, result.information, settings_.pipeline);
     c.chi2 = check.chi2;
     c.correction_m = check.correction_m;
     c.correction_deg = check.correction_deg;

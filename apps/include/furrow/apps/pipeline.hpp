@@ -173,8 +173,8 @@ struct LoopCheck {
   double correction_m = 0.0, correction_deg = 0.0;
   double path_m = 0.0;  ///< odometry path length between the two keyframes
 };
-LoopCheck CheckLoopAgainstOdometry(const std::vector<std::optional<frontend::OdometryEdge>>& edges,
-                                   std::int64_t m, std::int64_t q, const Pose& T_m_q,
-                                   const Matrix6d& information, const PipelineConfig& config);
+LoopCheck CheckLoopWithOdometry(const std::vector<std::optional<frontend::OdometryEdge>>& edges,
+                                std::int64_t m, std::int64_t q, const Pose& T_m_q,
+                                const Matrix6d& information, const PipelineConfig& config);
 
 }  // namespace furrow::apps
