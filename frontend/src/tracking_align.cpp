@@ -22,6 +22,22 @@
 #include <vector>
 
 namespace furrow::frontend::internal {
+/// The normalised template T, its free parameters' raw steepest-descent images R (pixel-major,
+/// `params` per pixel), the inverse of the normal matrix S^T S of the images projected like T,
+/// S = P R, and S^T T: AlignScratch's buffers, reused between calls. P removes the components along
+/// the orthogonal directions 1, x and y (with the ramp), so S^T I = R^T I - c0 sum(I) - cx sum(x I)
+/// - cy sum(y I) with c0 = R^T 1 / |1|^2, cx = R^T x / |x|^2, cy = R^T y / |y|^2.
+struct AlignBuffers {
+  int h = 0, n = 0, params = 0;
+  int index[8] = {0};
+  std::vector<double> big, values, grad, sd, patch;
+  Eigen::Matrix<double, 8, 1> sd_t = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<double, 8, 1> c0 = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<double, 8, 1> cx = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<double, 8, 1> cy = Eigen::Matrix<double, 8, 1>::Zero();
+  Eigen::Matrix<double, 8, 8> H_inv = Eigen::Matrix<double, 8, 8>::Zero();
+};
+
 namespace {
 
 using Vector8 = Eigen::Matrix<double, 8, 1>;
@@ -156,24 +172,6 @@ int FreeParameters(WarpModel model, int* index) {
   return 0;
 }
 
-/// The normalised template T, its free parameters' raw steepest-descent images R (pixel-major,
-/// `params` per pixel), the inverse of the normal matrix S^T S of the images projected like T,
-/// S = P R, and S^T T; buffers reused between calls. P removes the components along the
-/// orthogonal directions 1, x and y (with the ramp), so S^T I = R^T I - c0 sum(I) - cx sum(x I)
-/// - cy sum(y I) with c0 = R^T 1 / |1|^2, cx = R^T x / |x|^2, cy = R^T y / |y|^2.
-struct Template {
-  int h = 0, n = 0, params = 0;
-  int index[8] = {0};
-  std::vector<double> big, values, grad, sd, patch;
-  Vector8 sd_t = Vector8::Zero(), c0 = Vector8::Zero(), cx = Vector8::Zero(), cy = Vector8::Zero();
-  Matrix8 H_inv = Matrix8::Zero();
-};
-
-Template& Scratch() {
-  thread_local Template t;
-  return t;
-}
-
 /// The free parameters' entries of the steepest-descent pixel (ix x, ix y, iy x, iy y, ix, iy,
 /// -x r, -y r) with r = ix x + iy y (FreeParameters order).
 template <int Np>
@@ -196,7 +194,7 @@ Eigen::Matrix<double, Np, 1> Raw(double ix, double iy, double x, double y) {
 /// the projected normal matrix.
 template <int Np>
 Eigen::Matrix<double, Np, Np> Images(const double* gx, const double* gy, double inv, bool ramp,
-                                     Template* t) {
+                                     AlignBuffers* t) {
   using VectorN = Eigen::Matrix<double, Np, 1>;
   using MatrixN = Eigen::Matrix<double, Np, Np>;
   const int h = t->h;
@@ -231,7 +229,7 @@ Eigen::Matrix<double, Np, Np> Images(const double* gx, const double* gy, double 
 
 /// Builds the template from a patch one pixel larger; false for a flat or degenerate one.
 bool MakeTemplate(const cv::Mat& ref, const Eigen::Vector2d& uv, const AlignOptions& options,
-                  Template* t) {
+                  AlignBuffers* t) {
   const int h = options.half_window, w = 2 * h + 1, wb = w + 2;
   t->h = h, t->n = w * w;
   t->params = FreeParameters(options.model, t->index);
@@ -317,7 +315,7 @@ struct Moments {
 };
 
 template <int Np>
-Moments Measure(const Template& t, bool ramp, const double* patch) {
+Moments Measure(const AlignBuffers& t, bool ramp, const double* patch) {
   using VectorN = Eigen::Matrix<double, Np, 1>;
   const int h = t.h, n = t.n;
   VectorN s_i = VectorN::Zero();
@@ -345,7 +343,7 @@ Moments Measure(const Template& t, bool ramp, const double* patch) {
   return m;
 }
 
-Moments Measure(const Template& t, bool ramp, const double* patch) {
+Moments Measure(const AlignBuffers& t, bool ramp, const double* patch) {
   switch (t.params) {
     case 1:
       return Measure<1>(t, ramp, patch);
@@ -359,7 +357,7 @@ Moments Measure(const Template& t, bool ramp, const double* patch) {
 }
 
 /// The increment d (all 8 entries) solving the normal equations of the free parameters.
-Vector8 Increment(const Template& t, const Vector8& g) {
+Vector8 Increment(const AlignBuffers& t, const Vector8& g) {
   const Vector8 free = t.H_inv * g;
   Vector8 d = Vector8::Zero();
   for (int k = 0; k < t.params; ++k)
@@ -380,12 +378,17 @@ bool Compose(const Vector8& d, Eigen::Matrix3d* G) {
 
 }  // namespace
 
+AlignScratch::AlignScratch() : buffers_(std::make_unique<AlignBuffers>()) {}
+AlignScratch::~AlignScratch() = default;
+
 std::optional<Eigen::Vector2d> AlignPatch(const cv::Mat& ref, const Eigen::Vector2d& ref_uv,
                                           const cv::Mat& cur, const Eigen::Vector2d& init_uv,
-                                          const AlignOptions& options) {
+                                          const AlignOptions& options, AlignScratch* scratch) {
   const int h = options.half_window;
   if (!Inside(ref, Translation(ref_uv, 1.0), h + 1)) return std::nullopt;
-  Template& t = Scratch();
+  std::optional<AlignScratch> own;
+  if (scratch == nullptr) scratch = &own.emplace();
+  AlignBuffers& t = scratch->buffers();
   if (!MakeTemplate(ref, ref_uv, options, &t)) return std::nullopt;
   double* patch = t.patch.data();
   Eigen::Matrix3d G = Translation(init_uv, options.initial_scale);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <optional>
 
@@ -29,10 +30,28 @@ struct AlignOptions {
   bool remove_ramp = false;    ///< also ignore a linear brightness gradient across the patch
 };
 
+struct AlignBuffers;  // tracking_align.cpp
+
+/// Buffers AlignPatch reuses from call to call (nothing in them carries over between calls):
+/// one per sequence of calls, owned by the caller, never shared between threads.
+class AlignScratch {
+ public:
+  AlignScratch();
+  ~AlignScratch();
+  AlignScratch(const AlignScratch&) = delete;
+  AlignScratch& operator=(const AlignScratch&) = delete;
+  AlignBuffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<AlignBuffers> buffers_;
+};
+
 /// Position in `cur` (8-bit gray) of the patch of `ref` centred at ref_uv, searched from
 /// init_uv; nullopt when the patch leaves an image, lacks texture, diverges or does not match.
+/// `scratch` (may be null: buffers of its own) saves allocations over many calls.
 std::optional<Eigen::Vector2d> AlignPatch(const cv::Mat& ref, const Eigen::Vector2d& ref_uv,
                                           const cv::Mat& cur, const Eigen::Vector2d& init_uv,
-                                          const AlignOptions& options);
+                                          const AlignOptions& options,
+                                          AlignScratch* scratch = nullptr);
 
 }  // namespace furrow::frontend::internal

@@ -42,9 +42,9 @@ AlignOptions StereoOptions(const TrackingConfig& tracking) {
 /// Disparity of the left patch at uv aligned along the row of `right` from start_disparity.
 std::optional<double> AlignDisparity(const cv::Mat& left, const Eigen::Vector2d& uv,
                                      const cv::Mat& right, double start_disparity,
-                                     const TrackingConfig& tracking) {
-  const std::optional<Eigen::Vector2d> uv_right =
-      AlignPatch(left, uv, right, {uv.x() - start_disparity, uv.y()}, StereoOptions(tracking));
+                                     const TrackingConfig& tracking, AlignScratch* scratch) {
+  const std::optional<Eigen::Vector2d> uv_right = AlignPatch(
+      left, uv, right, {uv.x() - start_disparity, uv.y()}, StereoOptions(tracking), scratch);
   if (!uv_right || !(uv.x() - uv_right->x() > 0.0)) return std::nullopt;
   return uv.x() - uv_right->x();
 }
@@ -53,16 +53,18 @@ std::optional<double> AlignDisparity(const cv::Mat& left, const Eigen::Vector2d&
 /// shift_scale x the configured one), then its disparity aligned from start_disparity.
 std::optional<Measured> AlignPoint(const FrameView& keyframe, const FrameView& current, int r,
                                    const Eigen::Vector2d& start_uv, double start_disparity,
-                                   double scale, double shift_scale, const FrontendConfig& config) {
+                                   double scale, double shift_scale, const FrontendConfig& config,
+                                   AlignScratch* scratch) {
   const cv::KeyPoint& kp = keyframe.features.left[static_cast<std::size_t>(r)];
   const TrackingConfig& tracking = config.tracking;
   const std::optional<Eigen::Vector2d> uv = AlignPatch(
       keyframe.left, Pixel(kp), current.left, start_uv,
       TemporalOptions(tracking, scale,
-                      shift_scale * tracking.align_max_shift_px * OctaveScale(kp, config)));
+                      shift_scale * tracking.align_max_shift_px * OctaveScale(kp, config)),
+      scratch);
   if (!uv) return std::nullopt;
   const std::optional<double> d =
-      AlignDisparity(current.left, *uv, current.right, start_disparity, tracking);
+      AlignDisparity(current.left, *uv, current.right, start_disparity, tracking, scratch);
   if (!d) return std::nullopt;
   return Measured{r, -1, *uv, *d, true};
 }
@@ -80,6 +82,7 @@ std::vector<Measured> MeasureMatches(const FrameView& keyframe, const FrameView&
                                      const FrontendConfig& config) {
   std::vector<Measured> measured;
   measured.reserve(matches.size());
+  AlignScratch scratch;
   for (const GuidedMatch& m : matches) {
     const std::size_t c = static_cast<std::size_t>(m.cur);
     const Eigen::Vector2d uv = Pixel(current.features.left[c]);
@@ -87,7 +90,7 @@ std::vector<Measured> MeasureMatches(const FrameView& keyframe, const FrameView&
     std::optional<Measured> x;
     if (config.tracking.subpixel_alignment) {
       const double zoom = Zoom(keyframe.features.points_c[static_cast<std::size_t>(m.ref)], T_c_kf);
-      x = AlignPoint(keyframe, current, m.ref, uv, disparity, zoom, 1.0, config);
+      x = AlignPoint(keyframe, current, m.ref, uv, disparity, zoom, 1.0, config, &scratch);
     }
     if (!x) x = Measured{m.ref, m.cur, uv, disparity, false};
     x->cur = m.cur;
@@ -105,6 +108,7 @@ std::vector<Measured> MeasureByProjection(const FrameView& keyframe, const Frame
     done[static_cast<std::size_t>(x.ref)] = true;
   std::vector<Measured> found;
   const double border = config.tracking.align_half_window_px + 3.0;
+  AlignScratch scratch;
   for (std::size_t r = 0; r < keyframe.features.size(); ++r) {
     if (done[r]) continue;
     const Eigen::Vector3d& p_kf = keyframe.features.points_c[r];
@@ -114,7 +118,7 @@ std::vector<Measured> MeasureByProjection(const FrameView& keyframe, const Frame
     if (!camera.InImage(z.head<2>(), border) || z.z() < border) continue;
     const std::optional<Measured> x =
         AlignPoint(keyframe, current, static_cast<int>(r), z.head<2>(), z.x() - z.z(),
-                   p_kf.z() / p_c.z(), shift_scale, config);
+                   p_kf.z() / p_c.z(), shift_scale, config, &scratch);
     if (x) found.push_back(*x);
   }
   return found;
@@ -145,9 +149,11 @@ StereoObservation Observe(const Measured& x, const StereoFeatures& keyframe,
 int RefineDisparities(const cv::Mat& left, const cv::Mat& right, const StereoCamera& camera,
                       const TrackingConfig& config, StereoFeatures* features) {
   int refined = 0;
+  AlignScratch scratch;
   for (std::size_t i = 0; i < features->size(); ++i) {
     const Eigen::Vector2d uv = Pixel(features->left[i]);
-    const std::optional<double> d = AlignDisparity(left, uv, right, features->disparity[i], config);
+    const std::optional<double> d =
+        AlignDisparity(left, uv, right, features->disparity[i], config, &scratch);
     if (!d) continue;
     const std::optional<Eigen::Vector3d> p = camera.BackProject(uv, *d);
     if (!p) continue;
