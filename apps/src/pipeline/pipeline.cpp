@@ -19,12 +19,6 @@ double MsSince(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-Eigen::Matrix3d Skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d m;
-  m << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return m;
-}
-
 /// Inverse of a symmetric positive (semi-)definite information matrix; eigenvalues are floored
 /// at 1e-12 of the largest so that a rank-deficient one gives a large, finite covariance.
 Matrix6d CovarianceOf(const Matrix6d& information) {
@@ -87,7 +81,7 @@ std::pair<Pose, Matrix6d> ComposeOdometry(
     const Eigen::Matrix3d R = T.rotation();
     const Eigen::Matrix3d R_e = e->T_prev_cur.rotation();
     Matrix6d J1 = Matrix6d::Identity();
-    J1.block<3, 3>(0, 3) = -R * Skew(e->T_prev_cur.translation());
+    J1.block<3, 3>(0, 3) = -R * Hat(e->T_prev_cur.translation());
     J1.block<3, 3>(3, 3) = R_e.transpose();
     Matrix6d J2 = Matrix6d::Identity();
     J2.block<3, 3>(0, 0) = R;
