@@ -13,8 +13,18 @@ furrow_library(furrow_apps
     src/datasets/euroc.cpp
     src/datasets/open_dataset.cpp
     src/loop_metrics.cpp
+    src/bag/rosbag_common.cpp
   PUBLIC_DEPS furrow_core furrow_config
   PRIVATE_DEPS opencv_imgproc opencv_imgcodecs opencv_calib3d)
+# ROS1 bags (src/bag/): read with rosbag_storage when cmake/FurrowRosbag.cmake found it; without
+# it every bag function says how to enable the feature.
+if(FURROW_HAVE_ROSBAG)
+  target_sources(furrow_apps PRIVATE src/bag/bag_stream.cpp src/bag/rosbag.cpp
+                                     src/bag/bag_dataset.cpp)
+  target_link_libraries(furrow_apps PRIVATE furrow_rosbag_deps)
+else()
+  target_sources(furrow_apps PRIVATE src/bag/rosbag_off.cpp)
+endif()
 
 # The pipeline of `furrow run` (frontend -> loop detector -> backend) and its evaluation against
 # ground truth: a library of its own, so a robot can link the streaming API without the CLI.
@@ -27,7 +37,7 @@ furrow_library(furrow_pipeline
 # The furrow executable: one file per subcommand in src/commands/.
 add_executable(furrow
   src/main.cpp
-  src/commands/pending_command.cpp
+  src/commands/bag_command.cpp
   src/commands/dataset_command.cpp
   src/commands/eval_command.cpp
   src/commands/simulate_command.cpp

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   Register(app, runners, cli::AddPgoCommand(app));
   Register(app, runners, cli::AddEvalCommand(app));
   Register(app, runners, cli::AddVocabCommand(app));
-  Register(app, runners, cli::AddPendingCommand(app, "bag", "ROS1 bag tools: info", 10));
+  Register(app, runners, cli::AddBagCommand(app));
   Register(app, runners, cli::AddDatasetCommand(app));
 
   try {

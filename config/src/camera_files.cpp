@@ -1,5 +1,6 @@
 #include "furrow/config/camera_files.hpp"
 
+#include <algorithm>
 #include <set>
 
 #include "furrow/core/atomic_file.hpp"
@@ -11,6 +12,7 @@ namespace {
 
 constexpr const char* kRectified = "rectified_stereo";
 constexpr const char* kRaw = "raw_stereo";
+constexpr const char* kRos = "ros_stereo";
 
 /// Reads the keys of one YAML mapping; every error names the file and the full key.
 class MapReader {
@@ -103,9 +105,16 @@ class MapReader {
   std::string file_, prefix_;
 };
 
+/// A calibration file's YAML. OpenCV's "%YAML:1.0" first line is not YAML: it is blanked, keeping
+/// line numbers.
+YAML::Node ParseCalibrationYaml(const std::string& path) {
+  std::string text = detail::ReadTextFile(path);
+  if (text.rfind("%YAML", 0) == 0) text.erase(0, text.find('\n'));
+  return detail::ParseYaml(text, path);
+}
+
 /// The `camera` mapping of a furrow camera file (the only top-level key).
-MapReader LoadCameraMap(const std::string& path) {
-  const YAML::Node root = detail::ParseYaml(detail::ReadTextFile(path), path);
+MapReader CameraMapOf(const YAML::Node& root, const std::string& path) {
   if (!root.IsMap()) {
     throw InputError(path, "",
                      "expected a mapping with a `camera` key, got " + detail::Describe(root));
@@ -113,6 +122,14 @@ MapReader LoadCameraMap(const std::string& path) {
   const MapReader top(root, path, "");
   top.AllowOnly({"camera"});
   return top.Map("camera");
+}
+
+MapReader LoadCameraMap(const std::string& path) {
+  return CameraMapOf(ParseCalibrationYaml(path), path);
+}
+
+bool IsRosStereo(const YAML::Node& root) {
+  return root.IsMap() && !root["camera"].IsDefined() && root["left_camera_matrix"].IsDefined();
 }
 
 std::string ReadModel(const MapReader& camera) {
@@ -176,6 +193,63 @@ void ReadSize(const MapReader& map, const std::string& w, const std::string& h, 
   if (*height <= 0) map.Fail(h, "image size must be positive");
 }
 
+/// The keys of one camera in a ROS stereo file, after its left_ / right_ prefix.
+const std::vector<std::string> kRosCameraKeys = {"camera_matrix",        "distortion_coefficients",
+                                                 "rectification_matrix", "projection_matrix",
+                                                 "distortion_model",     "camera_name"};
+
+/// Rejects keys given twice and left_* / right_* keys that are no camera key (misspellings);
+/// other keys (camera_name, ...) are ignored.
+void RejectUnknownCameraKeys(const YAML::Node& root, const MapReader& top) {
+  std::vector<std::string> known;
+  for (const std::string prefix : {"left_", "right_"}) {
+    for (const std::string& key : kRosCameraKeys)
+      known.push_back(prefix + key);
+  }
+  std::set<std::string> seen;
+  for (const auto& kv : root) {
+    const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+    if (!seen.insert(key).second) top.Fail(key, "given twice");
+    const bool prefixed = key.rfind("left_", 0) == 0 || key.rfind("right_", 0) == 0;
+    if (prefixed && std::find(known.begin(), known.end(), key) == known.end()) {
+      top.Fail(key, "unknown key" + detail::DidYouMean(key, known));
+    }
+  }
+}
+
+/// A {rows, cols, data} matrix (OpenCV's !!opencv-matrix adds dt), row-major: rows x cols, or a
+/// row or column vector of any length when rows is 0.
+std::vector<double> ReadRosMatrix(const MapReader& top, const std::string& key, int rows,
+                                  int cols) {
+  const MapReader m = top.Map(key);
+  m.AllowOnly({"rows", "cols", "dt", "data"});
+  if (m.Has("dt")) m.String("dt");  // OpenCV's element type; the numbers are read as doubles
+  const int r = m.Int("rows"), c = m.Int("cols");
+  const std::string got = ", got " + std::to_string(r) + "x" + std::to_string(c);
+  if (rows == 0 && (r < 0 || c < 0 || (r != 1 && c != 1))) {
+    top.Fail(key, "expected a row or column vector" + got);
+  }
+  if (rows != 0 && (r != rows || c != cols)) {
+    top.Fail(key,
+             "expected a " + std::to_string(rows) + "x" + std::to_string(cols) + " matrix" + got);
+  }
+  return m.Doubles("data", {static_cast<std::size_t>(r) * static_cast<std::size_t>(c)});
+}
+
+RosCameraCalibration ReadRosCamera(const MapReader& top, const std::string& side, int width,
+                                   int height) {
+  const std::string p = side + "_";
+  RosCameraCalibration cam;
+  cam.width = width;
+  cam.height = height;
+  if (top.Has(p + "distortion_model")) cam.distortion_model = top.String(p + "distortion_model");
+  cam.K = ReadRosMatrix(top, p + "camera_matrix", 3, 3);
+  cam.D = ReadRosMatrix(top, p + "distortion_coefficients", 0, 0);
+  cam.R = ReadRosMatrix(top, p + "rectification_matrix", 3, 3);
+  cam.P = ReadRosMatrix(top, p + "projection_matrix", 3, 4);
+  return cam;
+}
+
 }  // namespace
 
 StereoCamera LoadRectifiedCamera(const std::string& path) {
@@ -220,8 +294,26 @@ RawStereoRig LoadRawStereoRig(const std::string& path) {
   return rig;
 }
 
+RosStereoCalibration LoadRosStereoCalibration(const std::string& path) {
+  const YAML::Node root = ParseCalibrationYaml(path);
+  if (!root.IsMap()) {
+    throw InputError(path, "",
+                     "expected a mapping (ROS stereo calibration), got " + detail::Describe(root));
+  }
+  const MapReader top(root, path, "");
+  RejectUnknownCameraKeys(root, top);
+  int width = 0, height = 0;
+  ReadSize(top, "image_width", "image_height", &width, &height);
+  RosStereoCalibration calib;
+  calib.left = ReadRosCamera(top, "left", width, height);
+  calib.right = ReadRosCamera(top, "right", width, height);
+  return calib;
+}
+
 std::string CameraFileModel(const std::string& path) {
-  return ReadModel(LoadCameraMap(path));
+  const YAML::Node root = ParseCalibrationYaml(path);
+  if (IsRosStereo(root)) return kRos;
+  return ReadModel(CameraMapOf(root, path));
 }
 
 void WriteRectifiedCamera(const std::string& path, const StereoCamera& camera) {
@@ -241,10 +333,7 @@ void WriteRectifiedCamera(const std::string& path, const StereoCamera& camera) {
 }
 
 PinholeCamera LoadEurocSensor(const std::string& path, int* width, int* height, Pose* T_B_S) {
-  std::string text = detail::ReadTextFile(path);
-  // OpenCV-style "%YAML:1.0" is not YAML; blank it, keeping line numbers.
-  if (text.rfind("%YAML", 0) == 0) text.erase(0, text.find('\n'));
-  const YAML::Node root = detail::ParseYaml(text, path);
+  const YAML::Node root = ParseCalibrationYaml(path);
   if (!root.IsMap())
     throw InputError(path, "", "expected a mapping, got " + detail::Describe(root));
   const MapReader sensor(root, path, "");

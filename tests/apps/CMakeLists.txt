@@ -9,6 +9,14 @@ furrow_test(furrow_apps_tests
     loop_metrics_test.cpp
   DEPS furrow_apps opencv_imgcodecs opencv_features2d)
 
+# RectifyFromRos (an internal of furrow_apps, so its private header folder is on the path).
+furrow_test(furrow_ros_calibration_tests
+  SOURCES
+    dataset_fixtures.cpp
+    ros_calibration_test.cpp
+  DEPS furrow_apps opencv_imgcodecs opencv_imgproc opencv_calib3d)
+target_include_directories(furrow_ros_calibration_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/src)
+
 # The pipeline of `furrow run`: unit tests (short simulated logs) and end-to-end accuracy tests
 # on the simulated field at half scale (label e2e).
 furrow_test(furrow_pipeline_tests
@@ -22,3 +30,10 @@ furrow_test(furrow_pipeline_e2e_tests
   LABEL e2e)
 target_compile_definitions(furrow_pipeline_e2e_tests PRIVATE
   FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")
+
+# ROS1 bags (issue 10): small bags written with the rosbag API in the tests.
+if(FURROW_HAVE_ROSBAG)
+  furrow_test(furrow_bag_tests
+    SOURCES bag_test.cpp bag_writer.cpp dataset_fixtures.cpp
+    DEPS furrow_apps furrow_rosbag_deps opencv_imgproc opencv_imgcodecs)
+endif()

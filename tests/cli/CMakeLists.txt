@@ -35,9 +35,6 @@ furrow_cli_test(help 0 ARGS --help
 furrow_cli_test(no_args 0 OUT "Subcommands")
 furrow_cli_test(version 0 ARGS --version OUT "furrow [0-9]+\\.[0-9]+")
 furrow_cli_test(unknown_subcommand 2 ARGS frobnicate ERR_LINES 1)
-foreach(pending bag)
-  furrow_cli_test(pending_${pending} 2 ARGS ${pending} ERR "not available" ERR_LINES 1)
-endforeach()
 furrow_cli_test(dataset_missing_folder 2 ARGS dataset info /nonexistent/furrow-log
   ERR "/nonexistent/furrow-log" ERR_LINES 1)
 furrow_cli_test(dataset_not_a_dataset 2 ARGS dataset info ${PROJECT_SOURCE_DIR}/config
@@ -48,3 +45,4 @@ include(eval_tests.cmake)
 include(pgo_tests.cmake)
 include(loops_tests.cmake)
 include(run_tests.cmake)
+include(bag_tests.cmake)

@@ -19,8 +19,7 @@ Runner AddLoopsCommand(CLI::App& app);
 /// `furrow run`; argc/argv are kept for run.yaml's record of the command line.
 Runner AddRunCommand(CLI::App& app, int argc, char** argv);
 Runner AddDemoCommand(CLI::App& app);
-/// A subcommand whose issue has not landed yet: listed in --help, says so and exits 2.
-Runner AddPendingCommand(CLI::App& app, const std::string& name, const std::string& description,
-                         int issue);
+/// `furrow bag info|trajectory`.
+Runner AddBagCommand(CLI::App& app);
 
 }  // namespace furrow::apps::cli

@@ -20,6 +20,7 @@
 #include "commands/commands.hpp"
 #include "furrow/apps/dataset.hpp"
 #include "furrow/apps/pipeline.hpp"
+#include "furrow/apps/rosbag.hpp"
 #include "furrow/apps/run_evaluation.hpp"
 #include "furrow/apps/trajectory_io.hpp"
 #include "furrow/backend/g2o.hpp"
@@ -41,6 +42,7 @@ constexpr int kMissedTarget = 3;
 
 struct RunArgs {
   std::string log, out, config, vocab, gt, gt_frame = "body", calib, align = "se3";
+  BagTopics bag;  ///< --left, --right, --left-info, --right-info, --gt-topic
   bool no_loops = false, strict = false;
   std::optional<double> max_ate, max_drift_pct;
   std::optional<int> min_loops;
@@ -123,12 +125,25 @@ Prepared Prepare(const RunArgs& args) {
   options.ground_truth = args.gt;
   options.ground_truth_frame = ParseGroundTruthFrame(args.gt_frame);
   options.calibration = args.calib;
+  options.bag = args.bag;
+  const bool bag_topics = !args.bag.left.empty() || !args.bag.right.empty() ||
+                          !args.bag.left_info.empty() || !args.bag.right_info.empty() ||
+                          !args.bag.ground_truth.empty();
+  if (bag_topics && !LooksLikeRosbag(args.log) && fs::path(args.log).extension() != ".bag") {
+    throw InputError(args.log, "",
+                     "--left, --right, --left-info, --right-info and --gt-topic are for ROS "
+                     "bags, and this is not one");
+  }
+  if (!args.bag.ground_truth.empty() && !args.gt.empty()) {
+    throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
+  }
   p.dataset = OpenDataset(args.log, options);
   if (p.dataset->Size() == 0) throw InputError(args.log, "", "holds no frames");
   if ((args.max_ate || args.max_drift_pct) && !p.dataset->GroundTruth()) {
-    throw InputError(args.log, "",
-                     std::string(args.max_ate ? "--max-ate" : "--max-drift-pct") +
-                         " needs ground truth (the log has none; give --gt FILE)");
+    throw InputError(
+        args.log, "",
+        std::string(args.max_ate ? "--max-ate" : "--max-drift-pct") +
+            " needs ground truth (the log has none; give --gt FILE, or --gt-topic for a bag)");
   }
   run::RunInfo& info = p.info;
   info.input = args.log;
@@ -181,6 +196,10 @@ void WriteOutputs(const std::string& dir, const Pipeline& pipeline, const run::R
                     EveryFrame(pipeline, pipeline.OdometryTrajectory()), TrajectoryFormat::kKitti);
     WriteTrajectory(out / "trajectory_loops.kitti", EveryFrame(pipeline, pipeline.Trajectory()),
                     TrajectoryFormat::kKitti);
+  }
+  if (info.kind == "rosbag" && !info.ground_truth.empty()) {
+    // The bag's ground truth at the frames' stamps, for other tools (evo, furrow eval).
+    WriteTrajectory(out / "ground_truth.txt", info.ground_truth, TrajectoryFormat::kTum);
   }
   WriteFileAtomic(out / "keyframes.csv", run::KeyframesCsv(pipeline));
   WriteFileAtomic(out / "loops.csv", run::LoopsCsv(pipeline, info));
@@ -427,7 +446,8 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
   args->command_line = Joined(argc, argv);
   CLI::App* sub = app.add_subcommand(
       "run", "Reconstruct a trajectory from a stereo log: odometry, loops, pose graph, report");
-  sub->add_option("log", args->log, "The log: furrow log, KITTI sequence or EuRoC folder")
+  sub->add_option("log", args->log,
+                  "The log: furrow log, KITTI sequence or EuRoC folder, or a ROS1 bag")
       ->required();
   sub->add_option("-o,--output", args->out, "Output folder (created)")->required();
   sub->add_option("--config", args->config, "YAML config (see config/README.md)");
@@ -437,7 +457,16 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
   sub->add_option("--gt-frame", args->gt_frame,
                   "EuRoC: frame of the --gt csv, body (EuRoC's own) or cam0 (the left camera)")
       ->capture_default_str();
-  sub->add_option("--calib", args->calib, "Camera file replacing the log's own calibration");
+  sub->add_option("--calib", args->calib,
+                  "Camera file replacing the log's own calibration (also a ROS stereo YAML)");
+  sub->add_option("--left", args->bag.left, "Bag: left image topic (Image or CompressedImage)");
+  sub->add_option("--right", args->bag.right, "Bag: right image topic");
+  sub->add_option("--left-info", args->bag.left_info,
+                  "Bag: left CameraInfo topic (default: camera_info beside --left, if any)");
+  sub->add_option("--right-info", args->bag.right_info, "Bag: right CameraInfo topic");
+  sub->add_option(
+      "--gt-topic", args->bag.ground_truth,
+      "Bag: ground truth, PoseStamped, PoseWithCovarianceStamped, Odometry or NavSatFix");
   sub->add_option("--align", args->align, "Alignment for ATE: none, se3, sim3, origin, posyaw")
       ->capture_default_str();
   sub->add_flag("--no-loops", args->no_loops, "Odometry only: no loop detection");

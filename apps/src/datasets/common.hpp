@@ -1,6 +1,7 @@
 // Pieces shared by the dataset readers: the one Dataset implementation (frames as image files on
-// disk, optionally rectified at load time), rectification of a raw stereo rig with OpenCV,
-// ground-truth loading and interpolation, and folder checks. Internal to furrow_apps.
+// disk, optionally rectified at load time), rectification of a raw stereo rig or of a ROS
+// calibration with OpenCV, ground-truth loading and interpolation, and folder checks. Internal to
+// furrow_apps.
 #pragma once
 
 #include <memory>
@@ -56,7 +57,22 @@ std::vector<double> StampsOf(const std::vector<FrameFiles>& frames);
 /// distortion).
 StereoSetup RectifyRig(const config::RawStereoRig& rig, double alpha, const std::string& file,
                        const std::string& key);
-/// Reads a camera file of either model (DatasetOptions::calibration).
+/// The rectified setup ROS calibration defines (K, D, R, P per camera, as in CameraInfo): the
+/// rectified left camera is P_left's (fx, fy, cx, cy), baseline_m = -P_right(0,3) / P_right(0,0),
+/// size the calibration's; remap maps from cv::initUndistortRectifyMap(K, D, R, P) (fisheye's for
+/// equidistant) unless both cameras are already rectified (D all zero, R identity, P's left 3x3
+/// equal to K), in which case there is no Rectification (images used as they are). A right P whose
+/// cx differs from the left's is rectified with the left's cx (a shift of the right image), so
+/// that disparities are fx * baseline / Z. T_c0_crect = R_left^T.
+/// Errors (InputError(file, where, ...) with where = left_where or right_where): sizes that differ,
+/// K not a pinhole matrix (last row not 0 0 1, fx or fy <= 0), R not a rotation (orthonormal within
+/// 1e-6, det +1), P not [fx 0 cx tx; 0 fy cy ty; 0 0 1 0], P_left(0,3) or (1,3) != 0, baseline <= 0
+/// or vertical (P_right(1,3) != 0), the two P not sharing fx, fy, cy (within 1e-6 relative),
+/// unsupported distortion model or count; the result must pass RequireValidCamera.
+StereoSetup RectifyFromRos(const config::RosStereoCalibration& calib, const std::string& file,
+                           const std::string& left_where, const std::string& right_where);
+/// Reads a camera file of any model (DatasetOptions::calibration): rectified_stereo, raw_stereo
+/// (RectifyRig) or ros_stereo (RectifyFromRos, where "left camera" / "right camera").
 StereoSetup LoadCameraFile(const std::string& path, double alpha);
 /// Throws InputError unless the camera is valid.
 void RequireValidCamera(const StereoCamera& camera, const std::string& file);

@@ -1,6 +1,7 @@
 #include <filesystem>
 
 #include "common.hpp"
+#include "furrow/apps/rosbag.hpp"
 #include "furrow/core/errors.hpp"
 
 namespace furrow::apps {
@@ -14,9 +15,17 @@ GroundTruthFrame ParseGroundTruthFrame(const std::string& name) {
 
 std::unique_ptr<Dataset> OpenDataset(const std::string& path, const DatasetOptions& options) {
   namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec)) {
+    if (LooksLikeRosbag(path) || fs::path(path).extension() == ".bag") {
+      return OpenBag(path, options);
+    }
+    throw InputError(path, "",
+                     "not a dataset: a file that is not a ROS bag (it does not start with "
+                     "\"#ROSBAG V\"); a dataset is a folder or a ROS1 bag");
+  }
   detail::RequireFolder(path, "dataset folder");
   const fs::path root(path);
-  std::error_code ec;
   if (fs::is_directory(root / "mav0", ec)) return OpenEuroc(path, options);
   if (fs::is_directory(root / "image_0", ec)) return OpenKitti(path, options);
   if (fs::is_directory(root / "left", ec) && fs::exists(root / "times.txt", ec)) {

@@ -1,7 +1,8 @@
 // Dataset readers: each gives rectified 8-bit gray stereo frames with t_s, the StereoCamera and
 // the ground truth (T_w_c of the rectified left camera) when present. Supported: furrow log
 // (sim/ output), KITTI odometry sequence folders, EuRoC ASL folders (rectified with OpenCV:
-// stereoRectify with zero disparity, then remap; color images are turned gray).
+// stereoRectify with zero disparity, then remap; color images are turned gray), ROS1 bags
+// (rectified with their CameraInfo or a calibration file).
 // Every inconsistency is an InputError naming the file and the problem, raised at Open time
 // where it can be checked cheaply (counts, stamps, calibration) and at Frame() for image data.
 // Ground truth, by kind: furrow log `groundtruth.txt` or `ground_truth` (left camera); KITTI
@@ -32,6 +33,18 @@ enum class GroundTruthFrame {
 /// Parses "body" or "cam0" (the --gt-frame option). Throws InputError (file = "--gt-frame").
 GroundTruthFrame ParseGroundTruthFrame(const std::string& name);
 
+/// Which topics of a ROS1 bag (rosbag.hpp) hold what.
+struct BagTopics {
+  std::string left, right;  ///< sensor_msgs/Image or CompressedImage, paired by header stamp
+  /// sensor_msgs/CameraInfo of each camera. When empty and DatasetOptions::calibration is empty
+  /// too, `camera_info` beside each image topic is used when the bag has it (/cam0/image_raw ->
+  /// /cam0/camera_info).
+  std::string left_info, right_info;
+  /// Ground-truth pose topic (PoseStamped, PoseWithCovarianceStamped, Odometry or NavSatFix);
+  /// its poses are taken as the raw left camera's (like a EuRoC cam0 file); empty: none.
+  std::string ground_truth;
+};
+
 struct DatasetOptions {
   DatasetConfig config;  ///< tolerances (YAML section `dataset`)
   /// Ground-truth file (TUM, KITTI or EuRoC csv, detected); empty: the dataset's own or none.
@@ -44,12 +57,14 @@ struct DatasetOptions {
   /// A rectified_stereo file means the images are already rectified; a raw_stereo file is
   /// rectified with OpenCV like EuRoC's sensor.yaml pair.
   std::string calibration;
+  /// Bags only: the topics (left and right are required).
+  BagTopics bag;
 };
 
 class Dataset {
  public:
   virtual ~Dataset() = default;
-  /// "furrow-log", "kitti" or "euroc".
+  /// "furrow-log", "kitti", "euroc" or "rosbag".
   virtual std::string Kind() const = 0;
   /// The folder it was opened from.
   virtual const std::string& Path() const = 0;
@@ -74,5 +89,10 @@ std::unique_ptr<Dataset> OpenDataset(const std::string& path, const DatasetOptio
 std::unique_ptr<Dataset> OpenFurrowLog(const std::string& path, const DatasetOptions& options = {});
 std::unique_ptr<Dataset> OpenKitti(const std::string& path, const DatasetOptions& options = {});
 std::unique_ptr<Dataset> OpenEuroc(const std::string& path, const DatasetOptions& options = {});
+/// A ROS1 bag: one streaming pass at open (stamps, calibration, ground truth), then Frame(i)
+/// streams the images in order (call it with increasing i from one thread: going back restarts
+/// the stream). Left/right images further apart than dataset.max_pair_dt_s are skipped with a
+/// warning. Throws UnavailableError when this build has no bag support.
+std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& options = {});
 
 }  // namespace furrow::apps

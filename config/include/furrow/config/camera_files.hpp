@@ -9,6 +9,8 @@
 //               left:  {intrinsics: [fu, fv, cu, cv], distortion: [k1, k2, p1, p2(, k3)]},
 //               right: {...}, T_left_right: [16 numbers, row-major 4x4, last row 0 0 0 1]}
 //    T_left_right maps points in the right camera frame to the left camera frame (metres).
+// And the ROS stereo layout (FieldSAFE's fs_stereo_parameters.yaml: sensor_msgs/CameraInfo's K, D,
+// R, P per camera as left_* / right_* matrices; see LoadRosStereoCalibration).
 // Every reader throws InputError naming the file and, when known, the key ("key camera.fx").
 #pragma once
 
@@ -38,7 +40,31 @@ StereoCamera LoadRectifiedCamera(const std::string& path);
 /// Reads a raw stereo rig file (model: raw_stereo). Checks positive focal lengths and size, 4 or
 /// 5 distortion coefficients, a rigid T_left_right with a non-zero baseline.
 RawStereoRig LoadRawStereoRig(const std::string& path);
-/// "rectified_stereo" or "raw_stereo": the camera.model key of a camera file.
+/// One camera as sensor_msgs/CameraInfo describes it (also a camera_calibration_parsers YAML).
+struct RosCameraCalibration {
+  int width = 0, height = 0;  ///< image size, pixels
+  /// "plumb_bob" (also when empty), "rational_polynomial" or "equidistant"
+  std::string distortion_model;
+  std::vector<double> K;  ///< 9, row-major intrinsics of the raw camera
+  /// distortion: 0, 4, 5 or 8 (plumb_bob / rational_polynomial) or 4 (equidistant)
+  std::vector<double> D;
+  std::vector<double> R;  ///< 9, row-major rectification rotation (raw -> rectified)
+  std::vector<double> P;  ///< 12, row-major 3x4 projection of the rectified camera
+};
+struct RosStereoCalibration {
+  RosCameraCalibration left, right;
+};
+/// Reads a ROS-style stereo YAML: image_width, image_height, and for prefix left_/right_:
+/// *_camera_matrix, *_distortion_coefficients, *_rectification_matrix, *_projection_matrix, each
+/// {rows, cols, data} (OpenCV's "%YAML:1.0" first line and !!opencv-matrix tags with dt accepted),
+/// optional *_distortion_model and *_camera_name. Errors name the file and key (InputError, like
+/// the other readers): missing key, rows*cols != data size, wrong shape (K, R 3x3, P 3x4, D a row
+/// or column), non-finite number, non-positive size. Other top-level keys are ignored
+/// (camera_name...), except unknown left_* / right_* keys (misspellings). The distortion model
+/// and coefficient count are checked where the calibration is used (apps' RectifyFromRos).
+RosStereoCalibration LoadRosStereoCalibration(const std::string& path);
+/// "rectified_stereo" or "raw_stereo" (the camera.model key of a camera file), or "ros_stereo"
+/// for a ROS stereo file (a top-level mapping with left_camera_matrix and no camera key).
 std::string CameraFileModel(const std::string& path);
 /// Writes a rectified camera file (used by sim/ writers through apps/), atomically, in the layout
 /// LoadRectifiedCamera reads, every number with enough digits to read back exactly.

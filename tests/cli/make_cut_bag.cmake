@@ -1,0 +1,16 @@
+# Copies the first KEEP bytes of SRC to DST: a bag cut short (its index, at the end, is lost).
+#   cmake -DSRC=a.bag -DDST=cut.bag -DKEEP=bytes -P make_cut_bag.cmake
+if(NOT EXISTS "${SRC}")
+  message("SKIP: ${SRC} is absent")
+  return()
+endif()
+get_filename_component(dir "${DST}" DIRECTORY)
+file(MAKE_DIRECTORY "${dir}")
+execute_process(COMMAND head -c ${KEEP} "${SRC}" OUTPUT_FILE "${DST}" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "head -c ${KEEP} ${SRC} failed: ${rc}")
+endif()
+file(SIZE "${DST}" size)
+if(NOT size EQUAL KEEP)
+  message(FATAL_ERROR "${DST} has ${size} bytes, expected ${KEEP}")
+endif()
