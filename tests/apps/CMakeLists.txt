@@ -36,4 +36,10 @@ if(FURROW_HAVE_ROSBAG)
   furrow_test(furrow_bag_tests
     SOURCES bag_test.cpp bag_writer.cpp dataset_fixtures.cpp
     DEPS furrow_apps furrow_rosbag_deps opencv_imgproc opencv_imgcodecs)
+  furrow_test(furrow_bag_e2e_tests
+    SOURCES bag_e2e_test.cpp bag_writer.cpp dataset_fixtures.cpp
+    DEPS furrow_pipeline furrow_sim furrow_rosbag_deps opencv_imgproc opencv_imgcodecs
+    LABEL e2e)
+  target_compile_definitions(furrow_bag_e2e_tests PRIVATE
+    FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")
 endif()
