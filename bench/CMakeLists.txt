@@ -39,3 +39,12 @@ add_executable(furrow_loop_bench furrow_loop_bench.cpp)
 target_link_libraries(furrow_loop_bench PRIVATE furrow_loop furrow_sim)
 target_compile_definitions(furrow_loop_bench PRIVATE FURROW_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
 furrow_target_settings(furrow_loop_bench)
+
+# furrow_bag_bench [--frames N] [--width W] [--height H] [--compression lz4|bz2|none] [--dir DIR]:
+# writes a ROS1 bag of stereo pairs, then times ReadBagInfo, OpenDataset and Frame(i) with the
+# peak resident memory of each step (streaming: the peak does not grow with the bag; issue 10).
+if(FURROW_HAVE_ROSBAG)
+  add_executable(furrow_bag_bench furrow_bag_bench.cpp)
+  target_link_libraries(furrow_bag_bench PRIVATE furrow_apps furrow_rosbag_deps opencv_core)
+  furrow_target_settings(furrow_bag_bench)
+endif()
