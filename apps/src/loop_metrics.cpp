@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 
@@ -120,9 +121,14 @@ DetectionCheck CheckDetection(const Pose& T_w_q, const Pose& T_w_m, bool has_pos
   bool pose_ok = true;
   if (has_pose) {
     c.distance_error_m = std::abs(T_m_q.translation().norm() - c.gt_distance_m);
-    c.translation_error_m = (T_m_q.translation() - T_m_q_gt.translation()).norm();
-    c.rotation_error_deg = (T_m_q_gt.Inverse() * T_m_q).AngleRad() * kRadToDeg;
-    pose_ok = c.translation_error_m < config.max_translation_error_m;
+    if (config.position_only) {
+      c.translation_error_m = c.rotation_error_deg = std::numeric_limits<double>::quiet_NaN();
+      pose_ok = c.distance_error_m < config.max_translation_error_m;
+    } else {
+      c.translation_error_m = (T_m_q.translation() - T_m_q_gt.translation()).norm();
+      c.rotation_error_deg = (T_m_q_gt.Inverse() * T_m_q).AngleRad() * kRadToDeg;
+      pose_ok = c.translation_error_m < config.max_translation_error_m;
+    }
   }
   c.correct = c.gt_distance_m < config.gt_radius_m && pose_ok;
   return c;
@@ -158,8 +164,10 @@ LoopMetrics EvaluateLoops(const std::vector<MetricsKeyframe>& keyframes,
       gt_distance.push_back(c.gt_distance_m);
       if (d.has_pose) {
         distance.push_back(c.distance_error_m);
-        translation.push_back(c.translation_error_m);
-        rotation.push_back(c.rotation_error_deg);
+        if (!config.position_only) {
+          translation.push_back(c.translation_error_m);
+          rotation.push_back(c.rotation_error_deg);
+        }
       }
       if (c.correct) {
         recalled[q->second] = true;

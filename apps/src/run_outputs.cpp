@@ -183,7 +183,9 @@ std::string MetricsJson(const Pipeline& pipeline, const RunInfo& info) {
     << ",\n  \"loops_accepted\": " << AcceptedLoops(pipeline)
     << ",\n  \"loops_rejected\": " << RejectedLoops(pipeline)
     << ",\n  \"optimisations\": " << pipeline.optimisations()
-    << ",\n  \"alignment\": " << JsonQuote(info.alignment) << ",\n  \"odometry\": "
+    << ",\n  \"alignment\": " << JsonQuote(info.alignment)
+    << ",\n  \"ground_truth_positions_only\": " << (info.gt_positions_only ? "true" : "false")
+    << ",\n  \"odometry\": "
     << (ev ? eval::ToJson(ev->odometry, "trajectory_odometry.txt", 2) : "null")
     << ",\n  \"loops\": " << (ev ? eval::ToJson(ev->loops, "trajectory_loops.txt", 2) : "null");
   if (ev) {

@@ -25,10 +25,11 @@ struct RunInfo {
   std::size_t frames = 0;      ///< frames in the log
   std::size_t unreadable = 0;  ///< frames whose images could not be read (gaps)
   std::vector<std::string> warnings;
-  double wall_s = 0.0;          ///< processing wall time (reading, pipeline, final solve)
-  double data_s = 0.0;          ///< time the log spans, seconds
-  double peak_memory_mb = 0.0;  ///< resident set size at its peak
-  std::string alignment;        ///< eval alignment mode name
+  double wall_s = 0.0;             ///< processing wall time (reading, pipeline, final solve)
+  double data_s = 0.0;             ///< time the log spans, seconds
+  double peak_memory_mb = 0.0;     ///< resident set size at its peak
+  std::string alignment;           ///< eval alignment mode name
+  bool gt_positions_only = false;  ///< ground truth without orientations (GNSS)
   std::optional<RunEvaluation> evaluation;  ///< with ground truth
   Trajectory ground_truth;                  ///< when given (for the report)
 };

@@ -232,12 +232,17 @@ std::string ErrorOverTimeSvg(const RunEvaluation& e) {
 }
 
 std::string LoopErrorsSvg(const Pipeline& pipeline, const RunEvaluation& e) {
+  // With positions-only ground truth (GNSS) the translation error is the distance error.
   std::vector<double> trans_cm, rot_deg, correction_m;
+  bool distance_only = false;
   for (const LedgerEntry& l : e.ledger) {
     if (!l.accepted) continue;
-    if (l.check.evaluated) {
+    if (l.check.evaluated && std::isfinite(l.check.translation_error_m)) {
       trans_cm.push_back(100.0 * l.check.translation_error_m);
       rot_deg.push_back(l.check.rotation_error_deg);
+    } else if (l.check.evaluated) {
+      distance_only = true;
+      trans_cm.push_back(100.0 * l.check.distance_error_m);
     }
     const double c = pipeline.loops()[l.loop].correction_m;
     if (std::isfinite(c)) correction_m.push_back(c);
@@ -245,7 +250,8 @@ std::string LoopErrorsSvg(const Pipeline& pipeline, const RunEvaluation& e) {
   constexpr double kW = 170.0, kH = 260.0, kGap = 70.0, kX0 = 60.0, kY0 = 50.0;
   SvgWriter svg(kX0 + 3 * (kW + kGap), kY0 + kH + 40);
   svg.Rect(0, 0, kX0 + 3 * (kW + kGap), kY0 + kH + 40, {"none", 1.0, "white", ""});
-  BoxPlot(svg, kX0, kY0, kW, kH, "T_m_q translation error", trans_cm, "cm");
+  BoxPlot(svg, kX0, kY0, kW, kH, distance_only ? "T_m_q distance error" : "T_m_q translation error",
+          trans_cm, "cm");
   BoxPlot(svg, kX0 + (kW + kGap), kY0, kW, kH, "T_m_q rotation error", rot_deg, "deg");
   BoxPlot(svg, kX0 + 2 * (kW + kGap), kY0, kW, kH, "correction vs odometry", correction_m, "m");
   return svg.Finish();

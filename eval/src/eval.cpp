@@ -1,5 +1,6 @@
 #include "furrow/eval/eval.hpp"
 
+#include <limits>
 #include <string>
 
 namespace furrow::eval {
@@ -53,6 +54,11 @@ EvalResult Evaluate(const Trajectory& ref, const Trajectory& est, const EvalConf
     return Invalid(result, std::to_string(result.matched) +
                                " poses associated with the reference; evaluation needs at least 2");
   }
+  if (config.position_only && config.alignment == AlignmentMode::kOrigin) {
+    return Invalid(result,
+                   "origin alignment needs the reference's orientation, and it has positions "
+                   "only; use se3, sim3 or posyaw");
+  }
   Trajectory est_matched;
   Split(ref, est, association, &result.ref_matched, &est_matched);
 
@@ -66,12 +72,23 @@ EvalResult Evaluate(const Trajectory& ref, const Trajectory& est, const EvalConf
   result.est_aligned = ApplyAlignment(result.alignment, est_matched);
 
   ComputeAbsoluteErrors(&result);
-  const Trajectory& pair_source =
-      config.rpe.pairs_from_reference ? result.ref_matched : result.est_aligned;
-  result.rpe =
-      ComputeRpe(result.ref_matched, result.est_aligned, RpePairs(pair_source, config.rpe));
-  const KittiDrift drift = ComputeKittiDrift(result.ref_matched, result.est_aligned, config.kitti);
-  if (drift.segments > 0) result.kitti = drift;
+  if (config.position_only) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const ErrorStats none{0, nan, nan, nan, nan, nan, nan};
+    result.ate_rot_deg = none;
+    result.rpe.trans = none;
+    result.rpe.rot_deg = none;
+    for (ErrorSample& e : result.errors)
+      e.rot_deg = nan;
+  } else {
+    const Trajectory& pair_source =
+        config.rpe.pairs_from_reference ? result.ref_matched : result.est_aligned;
+    result.rpe =
+        ComputeRpe(result.ref_matched, result.est_aligned, RpePairs(pair_source, config.rpe));
+    const KittiDrift drift =
+        ComputeKittiDrift(result.ref_matched, result.est_aligned, config.kitti);
+    if (drift.segments > 0) result.kitti = drift;
+  }
 
   result.ref_length_m = PathLength(result.ref_matched);
   result.est_length_m = PathLength(result.est_aligned);

@@ -36,6 +36,11 @@ if(FURROW_HAVE_ROSBAG)
   furrow_test(furrow_bag_tests
     SOURCES bag_test.cpp bag_writer.cpp dataset_fixtures.cpp
     DEPS furrow_apps furrow_rosbag_deps opencv_imgproc opencv_imgcodecs)
+  # The bag of the process tests of `furrow run BAG` (tests/cli/bag_tests.cmake).
+  add_executable(furrow_make_test_bag make_test_bag.cpp bag_writer.cpp)
+  target_link_libraries(furrow_make_test_bag PRIVATE furrow_sim furrow_rosbag_deps opencv_imgproc
+                                                     opencv_imgcodecs)
+  furrow_target_settings(furrow_make_test_bag)
   furrow_test(furrow_bag_e2e_tests
     SOURCES bag_e2e_test.cpp bag_writer.cpp dataset_fixtures.cpp
     DEPS furrow_pipeline furrow_sim furrow_rosbag_deps opencv_imgproc opencv_imgcodecs

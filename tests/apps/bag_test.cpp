@@ -295,6 +295,35 @@ TEST(Bag, PoseTopicsFromNavSatFixAndOdometry) {
   EXPECT_EQ(odom.poses[4].pose.translation().x(), 4.0);
 }
 
+TEST(Bag, NavSatFixGroundTruthIsPositionsOnlyInterpolatedToTheFrames) {
+  TempDir dir;
+  TestBag b = SmallBag(6);
+  b.ground_truth.clear();
+  for (int i = 0; i < 4; ++i)  // 5 Hz fixes, 1e-6 deg (0.11 m) north each; one without a fix
+    b.fixes.push_back(
+        {1600000000.123456789 + 0.2 * i, 55.0 + 1e-6 * i, 10.0, 40.0, i == 1 ? -1 : 0});
+  WriteTestBag(dir / "gnss.bag", b);
+  DatasetOptions o = Topics(false);
+  o.bag.ground_truth = "/gps/fix";
+  o.config.bag_gt_max_dt_s = 0.45;  // bridges the missing fix
+  const auto d = OpenDataset(dir / "gnss.bag", o);
+  EXPECT_TRUE(d->GroundTruthPositionsOnly());
+  ASSERT_TRUE(d->GroundTruth());
+  ASSERT_EQ(d->GroundTruth()->size(), 6u);  // frames 0..5 at 0.0..0.5 s, fixes 0..0.6 s
+  const Geodetic origin{55.0, 10.0, 40.0};
+  const double north_per_step = GeodeticToEnu({55.000001, 10.0, 40.0}, origin).y();
+  // frame 1 (0.1 s) lies between the fixes at 0.0 and 0.4 s (the 0.2 s one has no fix)
+  EXPECT_NEAR((*d->GroundTruth())[1].pose.translation().y(), 0.25 * 2 * north_per_step, 1e-6);
+  EXPECT_NEAR((*d->GroundTruth())[3].pose.translation().y(), 0.75 * 2 * north_per_step, 1e-6);
+  EXPECT_NEAR((*d->GroundTruth())[4].pose.translation().y(), 2 * north_per_step, 1e-6);
+  bool warned = false;
+  for (const std::string& w : d->Warnings())
+    warned = warned || w.find("positions only") != std::string::npos;
+  EXPECT_TRUE(warned);
+  o.config.bag_gt_max_dt_s = 0.25;  // the 0.4 s gap is not bridged: frames 1 and 3 go
+  EXPECT_EQ(OpenDataset(dir / "gnss.bag", o)->GroundTruth()->size(), 4u);
+}
+
 TEST(Bag, EvoExampleInfoAndPoseTopic) {
   if (!fs::exists(kEvoBag)) GTEST_SKIP() << kEvoBag << " is absent";
   const BagInfo info = ReadBagInfo(kEvoBag);

@@ -78,6 +78,15 @@ void WriteTestBag(const std::string& path, const TestBag& b) {
     throw std::invalid_argument("compression " + b.compression);
   }
   bag.setChunkThreshold(b.chunk_bytes);
+  for (const Fix& f : b.fixes) {
+    sensor_msgs::NavSatFix fix;
+    fix.header.stamp = Stamp(Ns(f.t_s));
+    fix.latitude = f.latitude_deg;
+    fix.longitude = f.longitude_deg;
+    fix.altitude = f.altitude_m;
+    fix.status.status = static_cast<std::int8_t>(f.status);
+    bag.write("/gps/fix", fix.header.stamp, fix);
+  }
   std::size_t l = 0, r = 0, g = 0;
   const auto write_poses_until = [&](std::int64_t ns) {
     for (; g < b.ground_truth.size() && Ns(b.ground_truth[g].t_s) <= ns; ++g) {

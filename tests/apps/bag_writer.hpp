@@ -17,11 +17,16 @@ struct BagImage {
   cv::Mat gray;  ///< CV_8UC1
 };
 
+struct Fix {
+  double t_s = 0.0, latitude_deg = 0.0, longitude_deg = 0.0, altitude_m = 0.0;
+  int status = 0;  ///< sensor_msgs/NavSatStatus: -1 no fix, 0 fix, 1 SBAS, 2 GBAS
+};
 struct TestBag {
   std::vector<BagImage> left, right;  ///< written in stamp order, interleaved
   StereoCamera camera;                ///< CameraInfo of a rectified pair (zero D, identity R)
   bool camera_info = true;            ///< write /cam0/camera_info and /cam1/camera_info
   Trajectory ground_truth;            ///< /ground_truth/pose (PoseStamped); empty: none
+  std::vector<Fix> fixes;             ///< /gps/fix (NavSatFix); empty: none
   std::string compression = "lz4";    ///< lz4, bz2 or none
   std::string encoding = "mono8";     ///< mono8, bgr8, rgb8, bayer_rggb8; or png (CompressedImage)
   std::uint32_t chunk_bytes = 64 * 1024;
@@ -31,10 +36,6 @@ struct TestBag {
 /// /ground_truth/pose.
 void WriteTestBag(const std::string& path, const TestBag& bag);
 
-struct Fix {
-  double t_s = 0.0, latitude_deg = 0.0, longitude_deg = 0.0, altitude_m = 0.0;
-  int status = 0;  ///< sensor_msgs/NavSatStatus: -1 no fix, 0 fix, 1 SBAS, 2 GBAS
-};
 /// /fix (NavSatFix) and /odom (nav_msgs/Odometry, pose x = i) at the same stamps, uncompressed.
 void WriteFixBag(const std::string& path, const std::vector<Fix>& fixes);
 

@@ -62,6 +62,20 @@ TEST(CheckDetection, DistanceErrorIsTheDifferenceOfNormsTranslationErrorTheFullV
   EXPECT_FALSE(c.correct);  // translation error above 1 m
 }
 
+TEST(CheckDetection, PositionsOnlyGroundTruthJudgesTheDistanceError) {
+  // The same estimate: with GNSS-like ground truth only its distance (0.2 m off) can be checked.
+  const Pose est(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.0, 1.2, 0.0));
+  LoopMetricsConfig config;
+  config.position_only = true;
+  const DetectionCheck c = CheckDetection(At(1, 0), At(0, 0), true, est, config);
+  EXPECT_NEAR(c.distance_error_m, 0.2, 1e-12);
+  EXPECT_TRUE(std::isnan(c.translation_error_m));
+  EXPECT_TRUE(std::isnan(c.rotation_error_deg));
+  EXPECT_TRUE(c.correct);
+  const Pose far(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.0, 2.5, 0.0));
+  EXPECT_FALSE(CheckDetection(At(1, 0), At(0, 0), true, far, config).correct);  // 1.5 m off
+}
+
 TEST(CheckDetection, FarCamerasAreWrongEvenWithAnExactPose) {
   const Pose q = At(3, 0), m = At(0, 0);
   const DetectionCheck c = CheckDetection(q, m, true, m.Inverse() * q, {});

@@ -47,3 +47,40 @@ furrow_cli_test(bag_trajectory_cut 0
   OUT "5633 poses of ORB-SLAM" ERR "index is missing or damaged" FILES ${BAG_OUT}/cut_orb.tum
   REQUIRES ${EVO_BAG})
 set_tests_properties(cli.bag_info_cut cli.bag_trajectory_cut PROPERTIES FIXTURES_REQUIRED bag_cut)
+
+# `furrow run BAG` on the simulated field written as a bag (4 s, by furrow_make_test_bag).
+set(SIM_BAG ${BAG_OUT}/sim.bag)
+add_test(NAME cli.bag_make_sim COMMAND furrow_make_test_bag ${SIM_BAG} 4)
+set_tests_properties(cli.bag_make_sim PROPERTIES LABELS unit FIXTURES_SETUP bag_sim)
+set(SIM_TOPICS --left /cam0/image_raw --right /cam1/image_raw)
+set(run_files "")
+foreach(f trajectory_odometry.txt trajectory_loops.txt ground_truth.txt keyframes.csv loops.csv
+          graph.g2o metrics.json run.yaml report.html)
+  string(APPEND run_files "${BAG_OUT}/run_sim/${f}|")
+endforeach()
+furrow_cli_test(run_bag_sim 0
+  ARGS run ${SIM_BAG} ${SIM_TOPICS} --gt-topic /ground_truth/pose -o ${BAG_OUT}/run_sim
+  OUT "run: 40 frames \\(40 tracked.*ATE \\(se3\\): odometry" CLEAN ${BAG_OUT}/run_sim
+  FILES "${run_files}")
+furrow_cli_test(run_bag_gnss 0
+  ARGS run ${SIM_BAG} ${SIM_TOPICS} --gt-topic /gps/fix -o ${BAG_OUT}/run_gnss
+  OUT "ATE \\(se3\\): odometry 0\\.0" ERR "NavSatFix: positions only" ERR_LINES 1
+  CLEAN ${BAG_OUT}/run_gnss FILES ${BAG_OUT}/run_gnss/ground_truth.txt)
+furrow_cli_test(run_bag_gnss_drift 2
+  ARGS run ${SIM_BAG} ${SIM_TOPICS} --gt-topic /gps/fix --max-drift-pct 1 -o ${BAG_OUT}/run_drift
+  ERR "sim.bag: --max-drift-pct needs ground-truth orientations" ERR_LINES 1
+  NO_PATH ${BAG_OUT}/run_drift)
+furrow_cli_test(run_bag_missing_topic 2
+  ARGS run ${SIM_BAG} --left /cam0/image_raw --right /right/image_raw -o ${BAG_OUT}/run_missing
+  ERR "sim.bag:topic /right/image_raw: not in the bag \\(right images; topics of that kind here: /cam0/image_raw, /cam1/image_raw\\)"
+  ERR_LINES 1 NO_PATH ${BAG_OUT}/run_missing)
+furrow_cli_test(run_bag_gt_twice 2
+  ARGS run ${SIM_BAG} ${SIM_TOPICS} --gt-topic /gps/fix --gt ${BAG_OUT}/x.tum -o ${BAG_OUT}/run_twice
+  ERR "--gt-topic: give either --gt FILE or --gt-topic TOPIC" ERR_LINES 1
+  NO_PATH ${BAG_OUT}/run_twice)
+set_tests_properties(cli.run_bag_sim cli.run_bag_gnss cli.run_bag_gnss_drift cli.run_bag_missing_topic
+                     cli.run_bag_gt_twice PROPERTIES FIXTURES_REQUIRED bag_sim)
+furrow_cli_test(dataset_info_bag 0
+  ARGS dataset info ${SIM_BAG} ${SIM_TOPICS} --gt-topic /gps/fix --check
+  OUT "rosbag.*40 stereo pairs.*512x272.*40 poses at frame stamps \\(positions only\\).*all 40 frames load")
+set_tests_properties(cli.dataset_info_bag PROPERTIES FIXTURES_REQUIRED bag_sim)

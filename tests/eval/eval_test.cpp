@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "furrow/eval/json.hpp"
 #include "test_trajectories.hpp"
 
@@ -30,6 +32,35 @@ TEST(Evaluate, RigidCopyHasZeroErrorAfterSe3Alignment) {
     EXPECT_NEAR(r.duration_s, 99.9, 1e-9);
     ASSERT_EQ(r.errors.size(), 1000u);
   }
+}
+
+TEST(Evaluate, PositionsOnlyReferenceSkipsWhatNeedsItsOrientation) {
+  std::mt19937 rng(7);
+  const Trajectory ref = SyntheticLoop(500);
+  Trajectory gnss = ref;  // positions only: the rotations are placeholders
+  for (StampedPose& p : gnss)
+    p.pose = Pose(Eigen::Quaterniond::Identity(), p.pose.translation());
+  Trajectory est = Transformed(RandomPose(rng), ref);
+  for (std::size_t i = 0; i < est.size(); ++i)  // a drift the ATE must see
+    est[i].pose = Pose(est[i].pose.quaternion(),
+                       est[i].pose.translation() + Eigen::Vector3d(0.0, 0.0, 1e-3 * i));
+  EvalConfig config;
+  config.position_only = true;
+  const EvalResult full = Evaluate(ref, est);
+  const EvalResult r = Evaluate(gnss, est, config);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_NEAR(r.ate.rmse, full.ate.rmse, 1e-9);  // se3 alignment uses positions only
+  EXPECT_GT(r.ate.rmse, 0.01);
+  EXPECT_EQ(r.ate_rot_deg.count, 0u);
+  EXPECT_TRUE(std::isnan(r.ate_rot_deg.rmse));
+  EXPECT_EQ(r.rpe.trans.count, 0u);
+  EXPECT_TRUE(std::isnan(r.rpe.trans.rmse));
+  EXPECT_FALSE(r.kitti.has_value());
+  EXPECT_TRUE(std::isnan(r.errors.front().rot_deg));
+  config.alignment = AlignmentMode::kOrigin;
+  const EvalResult origin = Evaluate(gnss, est, config);
+  EXPECT_FALSE(origin.valid);
+  EXPECT_NE(origin.reason.find("positions only"), std::string::npos);
 }
 
 TEST(Evaluate, WithoutAlignmentTheRigidOffsetIsTheError) {

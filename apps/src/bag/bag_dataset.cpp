@@ -161,12 +161,14 @@ struct Pair {
 class BagDataset final : public Dataset {
  public:
   BagDataset(std::string path, BagTopics topics, std::vector<Pair> pairs, detail::StereoSetup setup,
-             std::optional<Trajectory> ground_truth, std::vector<std::string> warnings)
+             std::optional<Trajectory> ground_truth, bool positions_only,
+             std::vector<std::string> warnings)
       : path_(std::move(path)),
         topics_(std::move(topics)),
         pairs_(std::move(pairs)),
         setup_(std::move(setup)),
         ground_truth_(std::move(ground_truth)),
+        positions_only_(positions_only),
         warnings_(std::move(warnings)) {
     for (std::size_t i = 0; i < pairs_.size(); ++i) {
       left_frame_.emplace(pairs_[i].left_ns, i);
@@ -180,6 +182,7 @@ class BagDataset final : public Dataset {
   double Stamp(std::size_t i) const override { return At(i).t_s; }
   const StereoCamera& Camera() const override { return setup_.camera; }
   const std::optional<Trajectory>& GroundTruth() const override { return ground_truth_; }
+  bool GroundTruthPositionsOnly() const override { return positions_only_; }
   const std::vector<std::string>& Warnings() const override { return warnings_; }
 
   StereoFrame Frame(std::size_t i) const override {
@@ -272,6 +275,7 @@ class BagDataset final : public Dataset {
   std::vector<Pair> pairs_;
   detail::StereoSetup setup_;
   std::optional<Trajectory> ground_truth_;
+  bool positions_only_ = false;
   std::vector<std::string> warnings_;
   std::unordered_map<std::int64_t, std::size_t> left_frame_, right_frame_;
   // The stream Frame() reads from and the images that came before their partner: a cursor, so
@@ -455,14 +459,17 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
   }
 
   std::optional<Trajectory> ground_truth;
+  bool positions_only = false;
   if (gt) {
     PoseTopic poses = gt->Finish({});
     for (const std::string& w : poses.warnings)
       warnings.push_back(w);
-    if (poses.position_only) {
+    positions_only = poses.position_only;
+    if (positions_only) {
       warnings.push_back("ground truth " + topics.ground_truth +
-                         " is NavSatFix: positions only (east-north-up); its rotations are "
-                         "identity, so only the translation errors mean anything");
+                         " is NavSatFix: positions only (east-north-up of the first fix); "
+                         "rotation errors, RPE and KITTI drift are not computed, loops are "
+                         "judged by their distance error");
     }
     const Pose T_x_crect = setup.T_c0_crect();
     for (StampedPose& s : poses.poses)
@@ -474,7 +481,7 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
                                            options.config.gt_max_dt_s, &warnings);
   }
   return std::make_unique<BagDataset>(path, std::move(topics), std::move(pairs), std::move(setup),
-                                      std::move(ground_truth), std::move(warnings));
+                                      std::move(ground_truth), positions_only, std::move(warnings));
 }
 
 }  // namespace furrow::apps

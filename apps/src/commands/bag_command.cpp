@@ -2,6 +2,7 @@
 // `furrow bag trajectory BAG --topic T -o FILE`: a pose topic (PoseStamped,
 // PoseWithCovarianceStamped, Odometry, NavSatFix projected to east-north-up) as a trajectory
 // file, TUM by default. Damage (a truncated bag) is a warning on stderr; the bag is read up to it.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -51,6 +52,27 @@ int RunTrajectory(const TrajectoryArgs& args) {
 }
 
 }  // namespace
+
+void AddBagTopicOptions(CLI::App* sub, BagTopics* topics) {
+  sub->add_option("--left", topics->left, "Bag: left image topic (Image or CompressedImage)");
+  sub->add_option("--right", topics->right, "Bag: right image topic");
+  sub->add_option("--left-info", topics->left_info,
+                  "Bag: left CameraInfo topic (default: camera_info beside --left, if any)");
+  sub->add_option("--right-info", topics->right_info, "Bag: right CameraInfo topic");
+  sub->add_option(
+      "--gt-topic", topics->ground_truth,
+      "Bag: ground truth, PoseStamped, PoseWithCovarianceStamped, Odometry or NavSatFix");
+}
+
+void RequireBagForTopics(const std::string& path, const BagTopics& topics) {
+  const bool any = !topics.left.empty() || !topics.right.empty() || !topics.left_info.empty() ||
+                   !topics.right_info.empty() || !topics.ground_truth.empty();
+  if (any && !LooksLikeRosbag(path) && std::filesystem::path(path).extension() != ".bag") {
+    throw InputError(path, "",
+                     "--left, --right, --left-info, --right-info and --gt-topic are for ROS "
+                     "bags, and this is not one");
+  }
+}
 
 Runner AddBagCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(

@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <string>
+
+#include "furrow/apps/dataset.hpp"
 
 namespace furrow::apps::cli {
 
@@ -21,5 +24,9 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv);
 Runner AddDemoCommand(CLI::App& app);
 /// `furrow bag info|trajectory`.
 Runner AddBagCommand(CLI::App& app);
+/// --left, --right, --left-info, --right-info, --gt-topic of a command that opens datasets.
+void AddBagTopicOptions(CLI::App* sub, BagTopics* topics);
+/// Throws InputError when bag topics are given for a `path` that is not a bag.
+void RequireBagForTopics(const std::string& path, const BagTopics& topics);
 
 }  // namespace furrow::apps::cli

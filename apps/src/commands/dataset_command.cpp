@@ -7,6 +7,7 @@
 
 #include "commands/commands.hpp"
 #include "furrow/apps/dataset.hpp"
+#include "furrow/core/errors.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -16,6 +17,7 @@ struct DatasetArgs {
   std::string ground_truth;
   std::string ground_truth_frame = "body";
   std::string calibration;
+  BagTopics bag;
   bool check = false;
 };
 
@@ -29,7 +31,8 @@ void PrintSummary(const Dataset& ds) {
   std::printf("\ncamera       %dx%d  fx %.4f  fy %.4f  cx %.4f  cy %.4f  baseline %.6f m\n",
               cam.width, cam.height, cam.fx, cam.fy, cam.cx, cam.cy, cam.baseline_m);
   if (ds.GroundTruth()) {
-    std::printf("ground truth %zu poses at frame stamps\n", ds.GroundTruth()->size());
+    std::printf("ground truth %zu poses at frame stamps%s\n", ds.GroundTruth()->size(),
+                ds.GroundTruthPositionsOnly() ? " (positions only)" : "");
   } else {
     std::printf("ground truth none\n");
   }
@@ -42,6 +45,11 @@ int RunInfo(const DatasetArgs& args) {
   options.ground_truth = args.ground_truth;
   options.calibration = args.calibration;
   options.ground_truth_frame = ParseGroundTruthFrame(args.ground_truth_frame);
+  options.bag = args.bag;
+  RequireBagForTopics(args.path, args.bag);
+  if (!args.bag.ground_truth.empty() && !args.ground_truth.empty()) {
+    throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
+  }
   const std::unique_ptr<Dataset> ds = OpenDataset(args.path, options);
   PrintSummary(*ds);
   if (args.check) {
@@ -55,18 +63,19 @@ int RunInfo(const DatasetArgs& args) {
 }  // namespace
 
 Runner AddDatasetCommand(CLI::App& app) {
-  CLI::App* sub =
-      app.add_subcommand("dataset", "Inspect a stereo dataset (furrow log, KITTI, EuRoC)");
+  CLI::App* sub = app.add_subcommand(
+      "dataset", "Inspect a stereo dataset (furrow log, KITTI, EuRoC, ROS1 bag)");
   sub->require_subcommand(1);
   CLI::App* info = sub->add_subcommand("info", "Open a dataset and print what was found");
   auto args = std::make_shared<DatasetArgs>();
-  info->add_option("PATH", args->path, "Dataset folder")->required();
+  info->add_option("PATH", args->path, "Dataset folder or ROS1 bag")->required();
   info->add_option("--gt", args->ground_truth, "Ground-truth file (KITTI poses/NN.txt, EuRoC csv)");
   info->add_option("--gt-frame", args->ground_truth_frame,
                    "Frame of a EuRoC ground-truth csv given with --gt: body (as EuRoC's own "
                    "state_groundtruth_estimate0) or cam0 (already the left camera)")
       ->capture_default_str();
   info->add_option("--calib", args->calibration, "Camera file overriding the dataset's own");
+  AddBagTopicOptions(info, &args->bag);
   info->add_flag("--check", args->check, "Also load every frame");
   return [args]() { return RunInfo(*args); };
 }

@@ -126,19 +126,18 @@ Prepared Prepare(const RunArgs& args) {
   options.ground_truth_frame = ParseGroundTruthFrame(args.gt_frame);
   options.calibration = args.calib;
   options.bag = args.bag;
-  const bool bag_topics = !args.bag.left.empty() || !args.bag.right.empty() ||
-                          !args.bag.left_info.empty() || !args.bag.right_info.empty() ||
-                          !args.bag.ground_truth.empty();
-  if (bag_topics && !LooksLikeRosbag(args.log) && fs::path(args.log).extension() != ".bag") {
-    throw InputError(args.log, "",
-                     "--left, --right, --left-info, --right-info and --gt-topic are for ROS "
-                     "bags, and this is not one");
-  }
+  RequireBagForTopics(args.log, args.bag);
   if (!args.bag.ground_truth.empty() && !args.gt.empty()) {
     throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
   }
   p.dataset = OpenDataset(args.log, options);
   if (p.dataset->Size() == 0) throw InputError(args.log, "", "holds no frames");
+  p.eval.position_only = p.dataset->GroundTruthPositionsOnly();
+  if (args.max_drift_pct && p.eval.position_only) {
+    throw InputError(args.log, "",
+                     "--max-drift-pct needs ground-truth orientations (KITTI drift), and the "
+                     "ground truth has positions only; use --max-ate");
+  }
   if ((args.max_ate || args.max_drift_pct) && !p.dataset->GroundTruth()) {
     throw InputError(
         args.log, "",
@@ -152,6 +151,7 @@ Prepared Prepare(const RunArgs& args) {
   info.frames = p.dataset->Size();
   info.command_line = args.command_line;
   info.alignment = eval::AlignmentModeName(p.eval.alignment);
+  info.gt_positions_only = p.eval.position_only;
   info.warnings = p.dataset->Warnings();
   info.data_s = p.dataset->Stamp(p.dataset->Size() - 1) - p.dataset->Stamp(0);
   if (p.dataset->Size() > 1) {
@@ -263,6 +263,7 @@ void Conclude(Prepared& p, Clock::time_point start, Outcome* o) {
     o->info.ground_truth = *p.dataset->GroundTruth();
     LoopMetricsConfig metrics;
     metrics.min_gap_s = p.config.loop.retrieval.min_gap_s;
+    metrics.position_only = p.eval.position_only;
     o->info.evaluation = EvaluateRun(*o->pipeline, o->info.ground_truth,
                                      loops::GroundTruthPerFrame(*p.dataset), p.eval, metrics);
   }
@@ -459,14 +460,7 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
       ->capture_default_str();
   sub->add_option("--calib", args->calib,
                   "Camera file replacing the log's own calibration (also a ROS stereo YAML)");
-  sub->add_option("--left", args->bag.left, "Bag: left image topic (Image or CompressedImage)");
-  sub->add_option("--right", args->bag.right, "Bag: right image topic");
-  sub->add_option("--left-info", args->bag.left_info,
-                  "Bag: left CameraInfo topic (default: camera_info beside --left, if any)");
-  sub->add_option("--right-info", args->bag.right_info, "Bag: right CameraInfo topic");
-  sub->add_option(
-      "--gt-topic", args->bag.ground_truth,
-      "Bag: ground truth, PoseStamped, PoseWithCovarianceStamped, Odometry or NavSatFix");
+  AddBagTopicOptions(sub, &args->bag);
   sub->add_option("--align", args->align, "Alignment for ATE: none, se3, sim3, origin, posyaw")
       ->capture_default_str();
   sub->add_flag("--no-loops", args->no_loops, "Odometry only: no loop detection");

@@ -79,6 +79,9 @@ class Dataset {
   /// Ground truth T_w_c of the rectified left camera, interpolated at the frames' stamps where
   /// the ground truth covers them (frames outside are left out); nullopt when there is none.
   virtual const std::optional<Trajectory>& GroundTruth() const = 0;
+  /// True when the ground truth has positions only (a bag's NavSatFix): its rotations are
+  /// identity placeholders (eval::EvalConfig::position_only).
+  virtual bool GroundTruthPositionsOnly() const { return false; }
   /// Non-fatal findings made while opening (unpaired EuRoC frames with their count, frames the
   /// ground truth does not cover), one line each.
   virtual const std::vector<std::string>& Warnings() const = 0;

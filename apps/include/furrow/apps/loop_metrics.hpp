@@ -21,6 +21,10 @@ struct LoopMetricsConfig {
   double event_gap_s = 3.0;  ///< revisiting keyframes closer in time form one stretch, seconds
   double max_reference_jump_s = 5.0;  ///< a stretch ends where the older place jumps more, s
   double max_view_angle_deg = 30.0;   ///< revisit views within this of equal or opposite, deg
+  /// Ground truth with positions only (GNSS): a loop is judged by its distance error (the
+  /// paper's | ||t_est|| - ||t_gt|| |) against max_translation_error_m; its translation and
+  /// rotation errors are NaN; every revisit counts as seen the same way.
+  bool position_only = false;
 };
 
 struct MetricsKeyframe {

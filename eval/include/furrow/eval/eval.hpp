@@ -25,6 +25,10 @@ struct EvalConfig {
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();         ///< yaw axis of kPosYaw, ref world
   RpeConfig rpe;                                         ///< delta 1 frame, consecutive pairs
   KittiDriftConfig kitti;                                ///< devkit lengths and step
+  /// The reference has positions only (GNSS; its rotations are placeholders): the rotation
+  /// errors, RPE and KITTI drift, which need its orientation, are not computed (count 0, NaN,
+  /// kitti absent), and origin alignment, which aligns by the first pose, is refused.
+  bool position_only = false;
 };
 
 /// One associated pose's absolute error, for plots over time.
