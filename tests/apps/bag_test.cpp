@@ -269,50 +269,13 @@ TEST(Bag, ADamagedChunkWithTheIndexIntactEndsTheReadWithAWarning) {
   }
   const auto d = OpenDataset(dir / "damaged.bag", Topics());
   EXPECT_LT(d->Size(), 30u);
-  ASSERT_GE(d->Warnings().size(), 2u);
-  EXPECT_TRUE(Contains(d->Warnings()[0], {"index is missing or damaged", "cut short"}));
-  EXPECT_TRUE(Contains(d->Warnings()[1], {"truncated", "complete chunk(s) before it"}))
-      << d->Warnings()[1];
-  const auto reference = OpenDataset(dir / "full.bag", Topics());
-  for (std::size_t i = 0; i < d->Size(); ++i)
-    EXPECT_EQ(MaxDiff(d->Frame(i).left, reference->Frame(i).left), 0.0) << i;
-  // bag info says the same
-  const BagInfo info = ReadBagInfo(dir / "cut.bag");
-  EXPECT_FALSE(info.indexed);
-  EXPECT_FALSE(info.warnings.empty());
-  // Cut inside the first chunk: nothing left to read.
-  fs::resize_file(dir / "cut.bag", 200);
-  EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir / "cut.bag", Topics(false)); }),
-                       {"cut.bag", "topic /cam0/image_raw", "not in the bag"}));
-}
-
-TEST(Bag, ADamagedChunkWithTheIndexIntactEndsTheReadWithAWarning) {
-  TempDir dir;
-  TestBag b = SmallBag(30);
-  b.chunk_bytes = 8 * 1024;
-  WriteTestBag(dir / "damaged.bag", b);
-  {  // 64 bytes of junk in the middle: inside a chunk, far from the index at the end
-    std::fstream f(dir / "damaged.bag", std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(static_cast<std::streamoff>(fs::file_size(dir / "damaged.bag") / 2));
-    const std::string junk(64, '\x5a');
-    f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
-  }
-  std::unique_ptr<Dataset> d;
-  try {
-    d = OpenDataset(dir / "damaged.bag", Topics());
-  } catch (const InputError& e) {  // acceptable too: a clear error naming the bag
-    EXPECT_NE(std::string(e.what()).find("damaged.bag"), std::string::npos) << e.what();
-    std::printf("DBG %s\n", e.what());
-    return;
-  }
-  EXPECT_LT(d->Size(), 30u);
   EXPECT_GT(d->Size(), 5u);
   bool warned = false;
   for (const std::string& w : d->Warnings())
     warned = warned || w.find("damaged data after record time") != std::string::npos;
   EXPECT_TRUE(warned);
   for (std::size_t i = 0; i < d->Size(); ++i)
-    d->Frame(i);  // the frames before the damage read back
+    EXPECT_EQ(d->Frame(i).left.size(), cv::Size(64, 48));  // the frames before the damage
 }
 
 TEST(Bag, NavSatFixBecomesEastNorthUp) {
