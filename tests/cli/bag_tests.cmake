@@ -84,3 +84,7 @@ furrow_cli_test(dataset_info_bag 0
   ARGS dataset info ${SIM_BAG} ${SIM_TOPICS} --gt-topic /gps/fix --check
   OUT "rosbag.*40 stereo pairs.*512x272.*40 poses at frame stamps \\(positions only\\).*all 40 frames load")
 set_tests_properties(cli.dataset_info_bag PROPERTIES FIXTURES_REQUIRED bag_sim)
+furrow_cli_test(loops_bag 0
+  ARGS loops ${SIM_BAG} ${SIM_TOPICS} --gt-topic /ground_truth/pose --json
+  OUT "\"frames\": 40")
+set_tests_properties(cli.loops_bag PROPERTIES FIXTURES_REQUIRED bag_sim)

@@ -29,6 +29,7 @@ using Clock = std::chrono::steady_clock;
 
 struct CommonArgs {
   std::string log, gt, config, mode;
+  BagTopics bag;
   bool json = false;
 };
 
@@ -62,6 +63,11 @@ std::unique_ptr<Dataset> Open(const CommonArgs& args, const config::FurrowConfig
   DatasetOptions options;
   options.config = c.dataset;
   options.ground_truth = args.gt;
+  options.bag = args.bag;
+  RequireBagForTopics(args.log, args.bag);
+  if (!args.bag.ground_truth.empty() && !args.gt.empty()) {
+    throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
+  }
   return OpenDataset(args.log, options);
 }
 
@@ -112,6 +118,7 @@ int RunLoops(const LoopsArgs& args) {
   LoopMetricsConfig metrics;
   metrics.gt_radius_m = args.gt_radius_m;
   metrics.min_gap_s = loop_config.retrieval.min_gap_s;
+  metrics.position_only = dataset->GroundTruthPositionsOnly();
   loops::Evaluate(metrics, &run);
   if (!args.out.empty()) WriteOutputs(args.out, run);
   std::cout << (args.common.json ? loops::LoopsJson(run) : loops::LoopsText(run));
@@ -239,6 +246,7 @@ void AddCommon(CLI::App* sub, CommonArgs* args) {
   sub->add_option("--config", args->config, "furrow config file (YAML; default: built-in)");
   sub->add_option("--mode", args->mode,
                   "Loop detector mode: improved | faithful | mono (default: the config's)");
+  AddBagTopicOptions(sub, &args->bag);
   sub->add_flag("--json", args->json, "Print one JSON object instead of the summary");
 }
 
