@@ -184,6 +184,30 @@ right_projection_matrix: {rows: 3, cols: 4, data: [45, 0, 80, -4.5, 0, 45, 60, 0
   EXPECT_GT(MaxDiff(f.left, b.left[0].gray), 10.0);  // remapped, not the raw pixels
 }
 
+TEST(Bag, ImageRectTopicsUseOnlyTheProjectionOfTheCameraInfo) {
+  TempDir dir;
+  TestBag b = SmallBag(2, {160, 120});
+  b.camera = TestCamera({160, 120});
+  b.distortion = {-0.2, 0.05, 0.0, 0.0, 0.0};  // the raw camera's, as image_proc publishes it
+  b.image_name = "image_rect";
+  WriteTestBag(dir / "rect.bag", b);
+  DatasetOptions o = Topics(false);
+  o.bag.left = "/cam0/image_rect";
+  o.bag.right = "/cam1/image_rect";
+  const auto d = OpenDataset(dir / "rect.bag", o);            // camera_info found beside the topics
+  EXPECT_EQ(MaxDiff(d->Frame(0).left, b.left[0].gray), 0.0);  // used as they are
+  EXPECT_EQ(d->Camera().fx, b.camera.fx);
+  bool said = false;
+  for (const std::string& w : d->Warnings())
+    said = said || w.find("taken as rectified") != std::string::npos;
+  EXPECT_TRUE(said);
+  o.bag.images = "raw";  // forced: K, D, R apply and the images are remapped
+  EXPECT_GT(MaxDiff(OpenDataset(dir / "rect.bag", o)->Frame(0).left, b.left[0].gray), 10.0);
+  o.bag.images = "rectify";
+  EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir / "rect.bag", o); }),
+                       {"--images", "auto, rectified or raw"}));
+}
+
 TEST(Bag, MissingTopicsAndWrongTypesAreClearErrors) {
   TempDir dir;
   WriteTestBag(dir / "s.bag", SmallBag(2));

@@ -23,13 +23,14 @@ ros::Time Stamp(std::int64_t ns) {
   return t;
 }
 
-sensor_msgs::CameraInfo Info(const StereoCamera& c, bool right, std::int64_t ns) {
+sensor_msgs::CameraInfo Info(const StereoCamera& c, bool right, std::int64_t ns,
+                             const std::vector<double>& distortion) {
   sensor_msgs::CameraInfo info;
   info.header.stamp = Stamp(ns);
   info.width = static_cast<std::uint32_t>(c.width);
   info.height = static_cast<std::uint32_t>(c.height);
   info.distortion_model = "plumb_bob";
-  info.D = {0.0, 0.0, 0.0, 0.0, 0.0};
+  info.D = distortion.empty() ? std::vector<double>(5, 0.0) : distortion;
   info.K = {c.fx, 0.0, c.cx, 0.0, c.fy, c.cy, 0.0, 0.0, 1.0};
   info.R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
   info.P = {c.fx, 0.0, c.cx, right ? -c.fx * c.baseline_m : 0.0, 0.0, c.fy, c.cy, 0.0, 0.0,
@@ -111,9 +112,9 @@ void WriteTestBag(const std::string& path, const TestBag& b) {
     write_poses_until(image.stamp_ns);
     if (b.camera_info) {
       bag.write(left ? "/cam0/camera_info" : "/cam1/camera_info", Stamp(image.stamp_ns),
-                Info(b.camera, !left, image.stamp_ns));
+                Info(b.camera, !left, image.stamp_ns, b.distortion));
     }
-    WriteImage(bag, left ? "/cam0/image_raw" : "/cam1/image_raw", image, b.encoding);
+    WriteImage(bag, (left ? "/cam0/" : "/cam1/") + b.image_name, image, b.encoding);
   }
   write_poses_until(INT64_MAX);
   bag.close();

@@ -22,13 +22,15 @@ struct Fix {
   int status = 0;  ///< sensor_msgs/NavSatStatus: -1 no fix, 0 fix, 1 SBAS, 2 GBAS
 };
 struct TestBag {
-  std::vector<BagImage> left, right;  ///< written in stamp order, interleaved
-  StereoCamera camera;                ///< CameraInfo of a rectified pair (zero D, identity R)
-  bool camera_info = true;            ///< write /cam0/camera_info and /cam1/camera_info
-  Trajectory ground_truth;            ///< /ground_truth/pose (PoseStamped); empty: none
-  std::vector<Fix> fixes;             ///< /gps/fix (NavSatFix); empty: none
-  std::string compression = "lz4";    ///< lz4, bz2 or none
-  std::string encoding = "mono8";     ///< mono8, bgr8, rgb8, bayer_rggb8; or png (CompressedImage)
+  std::vector<BagImage> left, right;     ///< written in stamp order, interleaved
+  StereoCamera camera;                   ///< CameraInfo of a rectified pair (zero D, identity R)
+  bool camera_info = true;               ///< write /cam0/camera_info and /cam1/camera_info
+  std::vector<double> distortion;        ///< CameraInfo D (plumb_bob); empty: five zeros
+  std::string image_name = "image_raw";  ///< the image topics are /cam0/<this>, /cam1/<this>
+  Trajectory ground_truth;               ///< /ground_truth/pose (PoseStamped); empty: none
+  std::vector<Fix> fixes;                ///< /gps/fix (NavSatFix); empty: none
+  std::string compression = "lz4";       ///< lz4, bz2 or none
+  std::string encoding = "mono8";  ///< mono8, bgr8, rgb8, bayer_rggb8; or png (CompressedImage)
   std::uint32_t chunk_bytes = 64 * 1024;
 };
 

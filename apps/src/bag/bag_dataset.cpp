@@ -153,6 +153,21 @@ std::string SiblingInfo(const Connections& connections, const std::string& image
   return "";
 }
 
+/// Whether the images are already rectified: BagTopics::images, or by image_proc's topic names
+/// (image_rect, image_rect_color, ...) when "auto".
+bool RectifiedImages(const BagTopics& topics) {
+  if (topics.images != "auto") return topics.images == "rectified";
+  const auto rect = [](const std::string& topic) {
+    std::string name = topic;
+    if (name.size() > 11 && name.compare(name.size() - 11, 11, "/compressed") == 0) {
+      name.resize(name.size() - 11);
+    }
+    const std::size_t slash = name.find_last_of('/');
+    return name.compare(slash == std::string::npos ? 0 : slash + 1, 10, "image_rect") == 0;
+  };
+  return rect(topics.left) && rect(topics.right);
+}
+
 struct Pair {
   std::int64_t left_ns = 0, right_ns = 0;
   double t_s = 0.0;
@@ -355,6 +370,10 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
   }
   RequireTopic(path, connections, topics.left, "left images", {kImage, kCompressed});
   RequireTopic(path, connections, topics.right, "right images", {kImage, kCompressed});
+  if (topics.images != "auto" && topics.images != "rectified" && topics.images != "raw") {
+    throw InputError("--images", "",
+                     "expected auto, rectified or raw, got '" + topics.images + "'");
+  }
   if (topics.left_info.empty() != topics.right_info.empty()) {
     throw InputError(path, "", "give both --left-info and --right-info, or neither");
   }
@@ -422,6 +441,19 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
                        "holds no CameraInfo message");
     }
     config::RosStereoCalibration calibration{CalibrationOf(*left_info), CalibrationOf(*right_info)};
+    if (RectifiedImages(topics)) {
+      // image_proc's convention: image_rect shares the raw camera's CameraInfo, whose P is the
+      // rectified camera; K, D and R describe the raw image and do not apply.
+      for (config::RosCameraCalibration* c : {&calibration.left, &calibration.right}) {
+        if (c->P.size() == 12)
+          c->K = {c->P[0], c->P[1], c->P[2], c->P[4], c->P[5], c->P[6], c->P[8], c->P[9], c->P[10]};
+        c->D.assign(c->D.size(), 0.0);
+        c->R = {1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0};
+        c->distortion_model = "plumb_bob";
+      }
+      warnings.push_back("the images are taken as rectified (" + topics.left + " says so): " +
+                         "only the projection matrices P of the CameraInfo are used");
+    }
     setup = detail::RectifyFromRos(calibration, path, "topic " + topics.left_info,
                                    "topic " + topics.right_info);
   }

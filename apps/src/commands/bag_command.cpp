@@ -59,6 +59,10 @@ void AddBagTopicOptions(CLI::App* sub, BagTopics* topics) {
   sub->add_option("--left-info", topics->left_info,
                   "Bag: left CameraInfo topic (default: camera_info beside --left, if any)");
   sub->add_option("--right-info", topics->right_info, "Bag: right CameraInfo topic");
+  sub->add_option("--images", topics->images,
+                  "Bag: auto, rectified (use only CameraInfo's P) or raw (K, D, R, P); auto: "
+                  "rectified for image_rect topics")
+      ->capture_default_str();
   sub->add_option(
       "--gt-topic", topics->ground_truth,
       "Bag: ground truth, PoseStamped, PoseWithCovarianceStamped, Odometry or NavSatFix");
@@ -66,7 +70,8 @@ void AddBagTopicOptions(CLI::App* sub, BagTopics* topics) {
 
 void RequireBagForTopics(const std::string& path, const BagTopics& topics) {
   const bool any = !topics.left.empty() || !topics.right.empty() || !topics.left_info.empty() ||
-                   !topics.right_info.empty() || !topics.ground_truth.empty();
+                   !topics.right_info.empty() || !topics.ground_truth.empty() ||
+                   topics.images != "auto";
   if (any && !LooksLikeRosbag(path) && std::filesystem::path(path).extension() != ".bag") {
     throw InputError(path, "",
                      "--left, --right, --left-info, --right-info and --gt-topic are for ROS "

@@ -40,6 +40,10 @@ struct BagTopics {
   /// too, `camera_info` beside each image topic is used when the bag has it (/cam0/image_raw ->
   /// /cam0/camera_info).
   std::string left_info, right_info;
+  /// Whether the images need the CameraInfo's rectification: "raw" (K, D, R, P apply),
+  /// "rectified" (only P: image_proc's image_rect topics share the raw camera's CameraInfo), or
+  /// "auto": rectified when both topic names say image_rect (after an optional /compressed).
+  std::string images = "auto";
   /// Ground-truth pose topic (PoseStamped, PoseWithCovarianceStamped, Odometry or NavSatFix);
   /// its poses are taken as the raw left camera's (like a EuRoC cam0 file); empty: none.
   std::string ground_truth;
