@@ -20,7 +20,6 @@
 #include "commands/commands.hpp"
 #include "furrow/apps/dataset.hpp"
 #include "furrow/apps/pipeline.hpp"
-#include "furrow/apps/rosbag.hpp"
 #include "furrow/apps/run_evaluation.hpp"
 #include "furrow/apps/trajectory_io.hpp"
 #include "furrow/backend/g2o.hpp"
