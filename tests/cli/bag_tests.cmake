@@ -80,6 +80,9 @@ furrow_cli_test(run_bag_gt_twice 2
   NO_PATH ${BAG_OUT}/run_twice)
 set_tests_properties(cli.run_bag_sim cli.run_bag_gnss cli.run_bag_gnss_drift cli.run_bag_missing_topic
                      cli.run_bag_gt_twice PROPERTIES FIXTURES_REQUIRED bag_sim)
+# Whole runs take a minute each under the sanitizers; the bag code they use runs there in
+# furrow_bag_tests and the error paths above. Release only.
+set_tests_properties(cli.run_bag_sim cli.run_bag_gnss PROPERTIES LABELS e2e)
 furrow_cli_test(dataset_info_bag 0
   ARGS dataset info ${SIM_BAG} ${SIM_TOPICS} --gt-topic /gps/fix --check
   OUT "rosbag.*40 stereo pairs.*512x272.*40 poses at frame stamps \\(positions only\\).*all 40 frames load")
@@ -87,4 +90,4 @@ set_tests_properties(cli.dataset_info_bag PROPERTIES FIXTURES_REQUIRED bag_sim)
 furrow_cli_test(loops_bag 0
   ARGS loops ${SIM_BAG} ${SIM_TOPICS} --gt-topic /ground_truth/pose --json
   OUT "\"frames\": 40")
-set_tests_properties(cli.loops_bag PROPERTIES FIXTURES_REQUIRED bag_sim)
+set_tests_properties(cli.loops_bag PROPERTIES FIXTURES_REQUIRED bag_sim LABELS e2e)

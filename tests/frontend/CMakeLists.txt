@@ -11,6 +11,11 @@ furrow_test(furrow_frontend_tests
     stereo_real_test.cpp
   DEPS furrow_frontend opencv_imgcodecs opencv_imgproc opencv_features2d LABEL unit)
 
+# Monte-Carlo NEES of the pose refinement (3000 refinements; minutes under the sanitizers).
+furrow_test(furrow_frontend_nees_tests
+  SOURCES refine_nees_test.cpp
+  DEPS furrow_frontend LABEL e2e)
+
 # Simulator and real-data runs of the whole odometry (minutes): label e2e.
 furrow_test(furrow_frontend_e2e_tests
   SOURCES odometry_e2e_test.cpp
