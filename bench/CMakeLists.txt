@@ -3,7 +3,7 @@
 
 # furrow_eval_bench: one full evaluation of KITTI 00 (4541 poses) including the KITTI drift.
 add_executable(furrow_eval_bench eval_bench.cpp)
-target_link_libraries(furrow_eval_bench PRIVATE furrow_eval furrow_apps)
+target_link_libraries(furrow_eval_bench PRIVATE furrow_eval furrow_datasets)
 furrow_target_settings(furrow_eval_bench)
 
 # furrow_backend_bench [pose_graphs_dir] [repeats]: time to optimum and peak memory per shared graph.
@@ -18,7 +18,7 @@ furrow_target_settings(furrow_vocab_bench)
 
 # furrow_odometry_run LOG OUT.txt: frontend odometry over a log, TUM trajectory, stage timing.
 add_executable(furrow_odometry_run odometry_run.cpp)
-target_link_libraries(furrow_odometry_run PRIVATE furrow_frontend furrow_apps furrow_eval furrow_sim)
+target_link_libraries(furrow_odometry_run PRIVATE furrow_frontend furrow_datasets furrow_eval furrow_sim)
 furrow_target_settings(furrow_odometry_run)
 
 # furrow_frontend_bench [LEFT RIGHT] [--reps N]: ORB extraction, stereo matching and cv::ORB
@@ -45,6 +45,6 @@ furrow_target_settings(furrow_loop_bench)
 # peak resident memory of each step (streaming: the peak does not grow with the bag; issue 10).
 if(FURROW_HAVE_ROSBAG)
   add_executable(furrow_bag_bench furrow_bag_bench.cpp)
-  target_link_libraries(furrow_bag_bench PRIVATE furrow_apps furrow_rosbag_deps opencv_core)
+  target_link_libraries(furrow_bag_bench PRIVATE furrow_datasets furrow_rosbag_deps opencv_core)
   furrow_target_settings(furrow_bag_bench)
 endif()

@@ -10,7 +10,7 @@
 #include <random>
 #include <vector>
 
-#include "furrow/apps/trajectory_io.hpp"
+#include "furrow/datasets/trajectory_io.hpp"
 #include "furrow/eval/eval.hpp"
 
 namespace {
@@ -42,8 +42,8 @@ int main() {
   furrow::Trajectory ref, est;
   const bool real = std::ifstream(kGt).good() && std::ifstream(kOrb).good();
   if (real) {
-    ref = furrow::apps::ReadTrajectory(kGt, furrow::apps::TrajectoryFormat::kKitti);
-    est = furrow::apps::ReadTrajectory(kOrb, furrow::apps::TrajectoryFormat::kKitti);
+    ref = furrow::datasets::ReadTrajectory(kGt, furrow::datasets::TrajectoryFormat::kKitti);
+    est = furrow::datasets::ReadTrajectory(kOrb, furrow::datasets::TrajectoryFormat::kKitti);
     std::printf("data: KITTI 00, ORB-SLAM vs ground truth (%zu poses)\n", ref.size());
   } else {
     Synthetic(&ref, &est);

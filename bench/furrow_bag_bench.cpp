@@ -37,8 +37,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "furrow/apps/dataset.hpp"
-#include "furrow/apps/rosbag.hpp"
+#include "furrow/datasets/dataset.hpp"
+#include "furrow/datasets/rosbag.hpp"
 
 namespace {
 
@@ -277,25 +277,26 @@ void ReadPhase(const std::string& path, const Options& o, bool per_step, ReadRes
     s->peak_mib = MemoryMiB("VmHWM:");
   };
   auto t0 = begin_step();
-  const furrow::apps::BagInfo info = furrow::apps::ReadBagInfo(path);
+  const furrow::datasets::BagInfo info = furrow::datasets::ReadBagInfo(path);
   end_step(&r->info, t0);
   r->messages = info.messages;
   r->topics = info.topics.size();
   for (const auto& c : info.chunks)
     r->chunks += c.second;
 
-  furrow::apps::DatasetOptions options;
+  furrow::datasets::DatasetOptions options;
   options.bag.left = "/cam0/image_raw";
   options.bag.right = "/cam1/image_raw";
   t0 = begin_step();
-  const std::unique_ptr<furrow::apps::Dataset> dataset = furrow::apps::OpenDataset(path, options);
+  const std::unique_ptr<furrow::datasets::Dataset> dataset =
+      furrow::datasets::OpenDataset(path, options);
   end_step(&r->open, t0);
   r->frame_count = dataset->Size();
   r->warnings = dataset->Warnings().size();
   r->fx = dataset->Camera().fx;
   r->baseline_m = dataset->Camera().baseline_m;
   if (dataset->Kind() != "rosbag" || dataset->Size() != static_cast<std::size_t>(o.frames)) {
-    throw std::runtime_error("OpenDataset gave " + std::to_string(dataset->Size()) + " " +
+    throw std::runtime_error("datasets::OpenDataset gave " + std::to_string(dataset->Size()) + " " +
                              dataset->Kind() + " frames, " + std::to_string(o.frames) +
                              " were written");
   }
@@ -442,10 +443,10 @@ int Run(const Options& o) {
   std::printf(
       "%-30s %8s %16s %9.1f %9s  %s\n", "before reading", "-", "", r.rss_before_mib, "-",
       r.per_step ? "RSS after writing, malloc_trim" : "RSS of the read-phase child at its start");
-  Row("ReadBagInfo", r.info, "",
+  Row("datasets::ReadBagInfo", r.info, "",
       std::to_string(r.messages) + " messages, " + std::to_string(r.topics) + " topics, " +
           std::to_string(r.chunks) + " chunks (from the index)");
-  Row("OpenDataset (opening pass)", r.open, Fmt("%.0f MB/s bag", bag_mb / r.open.time_s),
+  Row("datasets::OpenDataset (opening pass)", r.open, Fmt("%.0f MB/s bag", bag_mb / r.open.time_s),
       std::to_string(r.frame_count) + " frames, fx " + Fmt("%.0f", r.fx) + ", baseline " +
           Fmt("%.2f m", r.baseline_m) + ", " + std::to_string(r.warnings) + " warnings");
   Row("Frame(i), every i", r.frames,

@@ -15,9 +15,9 @@
 #include <optional>
 #include <string>
 
-#include "furrow/apps/dataset.hpp"
-#include "furrow/apps/trajectory_io.hpp"
 #include "furrow/core/stopwatch.hpp"
+#include "furrow/datasets/dataset.hpp"
+#include "furrow/datasets/trajectory_io.hpp"
 #include "furrow/eval/kitti_drift.hpp"
 #include "furrow/frontend/odometry.hpp"
 #include "furrow/sim/simulator.hpp"
@@ -44,7 +44,7 @@ class Source {
       if (!rest.empty()) config.duration_s = std::stod(next());
       sim_ = std::make_unique<furrow::sim::Simulator>(config);
     } else {
-      dataset_ = furrow::apps::OpenDataset(spec);
+      dataset_ = furrow::datasets::OpenDataset(spec);
     }
   }
   std::size_t Size() const { return sim_ ? sim_->size() : dataset_->Size(); }
@@ -59,7 +59,7 @@ class Source {
 
  private:
   std::unique_ptr<furrow::sim::Simulator> sim_;
-  std::unique_ptr<furrow::apps::Dataset> dataset_;
+  std::unique_ptr<furrow::datasets::Dataset> dataset_;
 };
 
 struct Tally {
@@ -118,7 +118,7 @@ int Run(const std::string& spec, const std::string& out, std::size_t max_frames)
     }
     estimate.push_back({frame.t_s, *r.T_w_c});
   }
-  furrow::apps::WriteTrajectory(out, estimate, furrow::apps::TrajectoryFormat::kTum);
+  furrow::datasets::WriteTrajectory(out, estimate, furrow::datasets::TrajectoryFormat::kTum);
   const double f = tally.frames > 0 ? static_cast<double>(tally.frames) : 1.0;
   std::printf("%zu frames (%dx%d), %zu lost, %zu keyframes, %d segments\n", tally.frames,
               source.Camera().width, source.Camera().height, tally.lost, tally.keyframes,

@@ -1,4 +1,4 @@
 furrow_library(furrow_core
   SOURCES src/pose.cpp src/stereo_camera.cpp src/errors.cpp src/stopwatch.cpp src/atomic_file.cpp
-          src/json.cpp
+          src/json.cpp src/progress.cpp
   PUBLIC_DEPS Eigen3::Eigen opencv_core)

@@ -8,5 +8,6 @@ furrow_library(furrow_eval
     src/json.cpp
     src/json_writer.cpp
     src/kitti_drift.cpp
+    src/loop_metrics.cpp
     src/metrics.cpp
   PUBLIC_DEPS furrow_core)

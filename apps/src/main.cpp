@@ -1,6 +1,7 @@
 // furrow: one executable, git-style subcommands (ARCHITECTURE.md "The command line").
 // Bad input anywhere below is an exception; it is caught here once, printed as one line, and
-// the process exits with code 2. Internal errors (bugs) exit with code 3.
+// the process exits with code 2. Internal errors (bugs) exit with code 4; a missed target of
+// `furrow run` (--max-ate, ...) is the command's own exit code 3 (commands.hpp: ExitCode).
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
@@ -14,8 +15,8 @@ namespace {
 
 using furrow::apps::cli::Runner;
 
-constexpr int kBadInput = 2;
-constexpr int kInternal = 3;
+using furrow::apps::cli::kBadInput;
+using furrow::apps::cli::kInternalError;
 
 void Register(CLI::App& app, std::map<std::string, Runner>& runners, Runner runner) {
   const auto subs = app.get_subcommands([](CLI::App*) { return true; });
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
     return Dispatch(app, runners);
   } catch (const furrow::InternalError& e) {
     std::cerr << "furrow: " << e.what() << "\n";
-    return kInternal;
+    return kInternalError;
   } catch (const std::exception& e) {
     std::cerr << "furrow: error: " << e.what() << "\n";
     return kBadInput;

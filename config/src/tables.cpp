@@ -9,8 +9,8 @@
 namespace furrow::config {
 namespace {
 
-std::vector<Field<apps::DatasetConfig>> DatasetFields() {
-  using C = apps::DatasetConfig;
+std::vector<Field<datasets::DatasetConfig>> DatasetFields() {
+  using C = datasets::DatasetConfig;
   return {
       NumberField("max_pair_dt_s", &C::max_pair_dt_s, "s", Range::AtLeast(0.0),
                   "EuRoC, bags: largest left/right stamp difference to pair two images"),
@@ -26,8 +26,8 @@ std::vector<Field<apps::DatasetConfig>> DatasetFields() {
   };
 }
 
-std::vector<Field<apps::PipelineConfig>> PipelineFields() {
-  using C = apps::PipelineConfig;
+std::vector<Field<slam::PipelineConfig>> PipelineFields() {
+  using C = slam::PipelineConfig;
   return {
       FlagField("loops", &C::loops, "detect and close loops (false: odometry only, --no-loops)"),
       NumberField("loop_chi2", &C::loop_chi2, "-", Range::Positive(),

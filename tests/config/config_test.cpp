@@ -31,7 +31,7 @@ std::string FlowMapping(const std::string& key, const std::string& value) {
   return key.substr(0, dot) + ": {" + FlowMapping(key.substr(dot + 1), value) + "}";
 }
 
-void ExpectDatasetEq(const apps::DatasetConfig& a, const apps::DatasetConfig& b) {
+void ExpectDatasetEq(const datasets::DatasetConfig& a, const datasets::DatasetConfig& b) {
   EXPECT_EQ(a.max_pair_dt_s, b.max_pair_dt_s);
   EXPECT_EQ(a.rectify_alpha, b.rectify_alpha);
   EXPECT_EQ(a.gt_max_dt_s, b.gt_max_dt_s);
@@ -49,8 +49,8 @@ TEST(ParseConfig, EmptyOrCommentOnlyTextGivesTheDefaults) {
 TEST(ParseConfig, OverridesOnlyTheGivenKeys) {
   const FurrowConfig c = ParseConfig("dataset:\n  rectify_alpha: 0.5\n", "my.yaml");
   EXPECT_EQ(c.dataset.rectify_alpha, 0.5);
-  EXPECT_EQ(c.dataset.max_pair_dt_s, apps::DatasetConfig().max_pair_dt_s);
-  EXPECT_EQ(c.dataset.gt_max_dt_s, apps::DatasetConfig().gt_max_dt_s);
+  EXPECT_EQ(c.dataset.max_pair_dt_s, datasets::DatasetConfig().max_pair_dt_s);
+  EXPECT_EQ(c.dataset.gt_max_dt_s, datasets::DatasetConfig().gt_max_dt_s);
 }
 
 TEST(ParseConfig, AcceptsEveryYamlNumberSpelling) {

@@ -19,4 +19,4 @@ furrow_test(furrow_frontend_nees_tests
 # Simulator and real-data runs of the whole odometry (minutes): label e2e.
 furrow_test(furrow_frontend_e2e_tests
   SOURCES odometry_e2e_test.cpp
-  DEPS furrow_frontend furrow_apps furrow_sim furrow_eval LABEL e2e)
+  DEPS furrow_frontend furrow_datasets furrow_sim furrow_eval LABEL e2e)

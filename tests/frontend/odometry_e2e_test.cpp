@@ -9,7 +9,7 @@
 #include <map>
 #include <optional>
 
-#include "furrow/apps/dataset.hpp"
+#include "furrow/datasets/dataset.hpp"
 #include "furrow/eval/kitti_drift.hpp"
 #include "furrow/frontend/odometry.hpp"
 #include "furrow/sim/simulator.hpp"
@@ -27,10 +27,10 @@ TEST(OdometryEuroc, MicroSequenceMotionIsBelowThreeCentimetresAndOneDegree) {
   if (!std::filesystem::exists(kEuroc)) {
     GTEST_SKIP() << kEuroc << " is absent; the EuRoC odometry check did not run";
   }
-  apps::DatasetOptions options;
+  datasets::DatasetOptions options;
   options.ground_truth = kEuroc + "/V101_leftcam_groundtruth.txt";
-  options.ground_truth_frame = apps::GroundTruthFrame::kCamera;
-  const std::unique_ptr<apps::Dataset> dataset = apps::OpenEuroc(kEuroc, options);
+  options.ground_truth_frame = datasets::GroundTruthFrame::kCamera;
+  const std::unique_ptr<datasets::Dataset> dataset = datasets::OpenEuroc(kEuroc, options);
   Odometry odometry(dataset->Camera());
   std::map<double, Pose> estimate;
   for (std::size_t i = 0; i < dataset->Size(); ++i) {

@@ -7,9 +7,17 @@
 #include <functional>
 #include <string>
 
-#include "furrow/apps/dataset.hpp"
+#include "furrow/datasets/dataset.hpp"
 
 namespace furrow::apps::cli {
+
+/// The exit codes of furrow (README "The furrow command").
+enum ExitCode : int {
+  kDone = 0,          ///< the command did what was asked
+  kBadInput = 2,      ///< bad input or environment: one line names the file and the problem
+  kTargetMissed = 3,  ///< `furrow run`: a --max-* / --min-loops target was missed
+  kInternalError = 4  ///< a bug in furrow (a broken invariant)
+};
 
 using Runner = std::function<int()>;
 
@@ -25,8 +33,11 @@ Runner AddDemoCommand(CLI::App& app);
 /// `furrow bag info|trajectory`.
 Runner AddBagCommand(CLI::App& app);
 /// --left, --right, --left-info, --right-info, --gt-topic of a command that opens datasets.
-void AddBagTopicOptions(CLI::App* sub, BagTopics* topics);
+void AddBagTopicOptions(CLI::App* sub, datasets::BagTopics* topics);
 /// Throws InputError when bag topics are given for a `path` that is not a bag.
-void RequireBagForTopics(const std::string& path, const BagTopics& topics);
+void RequireBagForTopics(const std::string& path, const datasets::BagTopics& topics);
+/// --vocab, else $FURROW_VOCAB, else the shipped vocab/furrow_default.fvoc of the source tree.
+/// Throws InputError naming the path when the file does not exist.
+std::string ResolveVocabulary(const std::string& option);
 
 }  // namespace furrow::apps::cli

@@ -6,8 +6,8 @@
 #include <memory>
 
 #include "commands/commands.hpp"
-#include "furrow/apps/dataset.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/dataset.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -17,11 +17,11 @@ struct DatasetArgs {
   std::string ground_truth;
   std::string ground_truth_frame = "body";
   std::string calibration;
-  BagTopics bag;
+  datasets::BagTopics bag;
   bool check = false;
 };
 
-void PrintSummary(const Dataset& ds) {
+void PrintSummary(const datasets::Dataset& ds) {
   const StereoCamera& cam = ds.Camera();
   const std::size_t n = ds.Size();
   const double duration = n > 1 ? ds.Stamp(n - 1) - ds.Stamp(0) : 0.0;
@@ -41,16 +41,16 @@ void PrintSummary(const Dataset& ds) {
 }
 
 int RunInfo(const DatasetArgs& args) {
-  DatasetOptions options;
+  datasets::DatasetOptions options;
   options.ground_truth = args.ground_truth;
   options.calibration = args.calibration;
-  options.ground_truth_frame = ParseGroundTruthFrame(args.ground_truth_frame);
+  options.ground_truth_frame = datasets::ParseGroundTruthFrame(args.ground_truth_frame);
   options.bag = args.bag;
   RequireBagForTopics(args.path, args.bag);
   if (!args.bag.ground_truth.empty() && !args.ground_truth.empty()) {
     throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
   }
-  const std::unique_ptr<Dataset> ds = OpenDataset(args.path, options);
+  const std::unique_ptr<datasets::Dataset> ds = datasets::OpenDataset(args.path, options);
   PrintSummary(*ds);
   if (args.check) {
     for (std::size_t i = 0; i < ds->Size(); ++i)
@@ -68,7 +68,7 @@ Runner AddDatasetCommand(CLI::App& app) {
   sub->require_subcommand(1);
   CLI::App* info = sub->add_subcommand("info", "Open a dataset and print what was found");
   auto args = std::make_shared<DatasetArgs>();
-  info->add_option("PATH", args->path, "Dataset folder or ROS1 bag")->required();
+  info->add_option("PATH", args->path, "datasets::Dataset folder or ROS1 bag")->required();
   info->add_option("--gt", args->ground_truth, "Ground-truth file (KITTI poses/NN.txt, EuRoC csv)");
   info->add_option("--gt-frame", args->ground_truth_frame,
                    "Frame of a EuRoC ground-truth csv given with --gt: body (as EuRoC's own "

@@ -12,12 +12,12 @@
 #include <memory>
 
 #include "commands/commands.hpp"
-#include "furrow/apps/svg.hpp"
-#include "furrow/apps/trajectory_io.hpp"
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/trajectory_io.hpp"
 #include "furrow/eval/eval.hpp"
 #include "furrow/eval/json.hpp"
+#include "furrow/report/svg.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -42,7 +42,7 @@ struct EvalArgs {
 
 struct Input {
   std::string path;
-  TrajectoryFormat format = TrajectoryFormat::kTum;
+  datasets::TrajectoryFormat format = datasets::TrajectoryFormat::kTum;
   bool stamped = true;  // false: KITTI without a times file, t_s is the index
   Trajectory trajectory;
 };
@@ -50,11 +50,11 @@ struct Input {
 Input ReadInput(const std::string& path, const EvalArgs& args, const std::string& times) {
   Input input;
   input.path = path;
-  input.format =
-      args.format.empty() ? DetectTrajectoryFormat(path) : ParseTrajectoryFormat(args.format);
-  const bool kitti = input.format == TrajectoryFormat::kKitti;
+  input.format = args.format.empty() ? datasets::DetectTrajectoryFormat(path)
+                                     : datasets::ParseTrajectoryFormat(args.format);
+  const bool kitti = input.format == datasets::TrajectoryFormat::kKitti;
   input.stamped = !kitti || !times.empty();
-  input.trajectory = ReadTrajectory(path, input.format, kitti ? times : "");
+  input.trajectory = datasets::ReadTrajectory(path, input.format, kitti ? times : "");
   if (input.trajectory.size() < 2) {
     throw InputError(path, "", "holds a single pose; evaluation needs at least 2");
   }
@@ -153,8 +153,8 @@ void PrintTable(const Input& ref, const std::vector<Row>& rows, double ms) {
   for (const Row& row : rows)
     width = std::max(width, row.name.size());
   const int w = static_cast<int>(width);
-  std::printf("reference  %s (%s, %zu poses)\n", ref.path.c_str(), FormatName(ref.format).c_str(),
-              ref.trajectory.size());
+  std::printf("reference  %s (%s, %zu poses)\n", ref.path.c_str(),
+              datasets::FormatName(ref.format).c_str(), ref.trajectory.size());
   std::printf("%s\n\n", DescribeConfig(rows.front().config).c_str());
   std::printf("%-*s %7s %9s %7s | %-47s | %8s | %-17s | %-17s | %8s\n", w, "", "", "", "",
               "ATE translation [m]", "ATE rot", "RPE", "KITTI drift", "length");
@@ -201,7 +201,7 @@ void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>
   const auto project = [&](const Pose& p) {
     return Eigen::Vector2d(p.translation()[axes[0]], p.translation()[axes[1]]);
   };
-  TrajectoryPlot plot;
+  report::TrajectoryPlot plot;
   plot.title = "furrow eval: reference " + BaseName(ref.path) + ", alignment " +
                eval::AlignmentModeName(rows.front().config.alignment);
   const char* names = "xyz";
@@ -211,7 +211,7 @@ void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>
   for (const StampedPose& p : ref.trajectory)
     plot.reference_m.push_back(project(p.pose));
   for (const Row& row : rows) {
-    PlotEstimate estimate;
+    report::PlotEstimate estimate;
     char rmse[48];
     std::snprintf(rmse, sizeof(rmse), "  ATE rmse %.4f m", row.result.ate.rmse);
     estimate.label = BaseName(row.name) + rmse;
@@ -221,7 +221,7 @@ void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>
       estimate.error_m.push_back(e.trans_m);
     plot.estimates.push_back(std::move(estimate));
   }
-  WriteFileAtomic(path, RenderTrajectoryPlot(plot));
+  WriteFileAtomic(path, report::RenderTrajectoryPlot(plot));
 }
 
 void CheckArgs(const EvalArgs& args) {

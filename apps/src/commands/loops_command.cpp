@@ -12,14 +12,14 @@
 #include <memory>
 
 #include "commands/commands.hpp"
-#include "furrow/apps/dataset.hpp"
 #include "furrow/config/config.hpp"
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/dataset.hpp"
 #include "furrow/loop/geometry.hpp"
+#include "furrow/report/loops_report.hpp"
+#include "furrow/slam/loop_keyframes.hpp"
 #include "furrow/vocab/io.hpp"
-#include "loops_pipeline.hpp"
-#include "loops_report.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -29,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 
 struct CommonArgs {
   std::string log, gt, config, mode;
-  BagTopics bag;
+  datasets::BagTopics bag;
   bool json = false;
 };
 
@@ -59,8 +59,8 @@ config::FurrowConfig LoadSettings(const CommonArgs& args) {
   return c;
 }
 
-std::unique_ptr<Dataset> Open(const CommonArgs& args, const config::FurrowConfig& c) {
-  DatasetOptions options;
+std::unique_ptr<datasets::Dataset> Open(const CommonArgs& args, const config::FurrowConfig& c) {
+  datasets::DatasetOptions options;
   options.config = c.dataset;
   options.ground_truth = args.gt;
   options.bag = args.bag;
@@ -68,32 +68,32 @@ std::unique_ptr<Dataset> Open(const CommonArgs& args, const config::FurrowConfig
   if (!args.bag.ground_truth.empty() && !args.gt.empty()) {
     throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
   }
-  return OpenDataset(args.log, options);
+  return datasets::OpenDataset(args.log, options);
 }
 
-void WriteOutputs(const std::string& dir, const loops::LoopsRun& run) {
+void WriteOutputs(const std::string& dir, const report::LoopsRun& run) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw EnvironmentError("cannot create output folder " + dir + ": " + ec.message());
   const fs::path out(dir);
-  WriteFileAtomic(out / "loops.csv", loops::LoopsCsv(run));
-  WriteFileAtomic(out / "loops.json", loops::LoopsJson(run));
+  WriteFileAtomic(out / "loops.csv", report::LoopsCsv(run));
+  WriteFileAtomic(out / "loops.json", report::LoopsJson(run));
   if (!run.metrics) return;
-  WriteFileAtomic(out / "loops_map.svg", loops::LoopsMapSvg(run));
-  WriteFileAtomic(out / "loops_errors.svg", loops::LoopsErrorsSvg(run));
+  WriteFileAtomic(out / "loops_map.svg", report::LoopsMapSvg(run));
+  WriteFileAtomic(out / "loops_errors.svg", report::LoopsErrorsSvg(run));
 }
 
 int RunLoops(const LoopsArgs& args) {
   const config::FurrowConfig c = LoadSettings(args.common);
-  const std::string vocab_path = loops::ResolveVocabulary(args.vocab);
+  const std::string vocab_path = ResolveVocabulary(args.vocab);
   if (!(args.gt_radius_m > 0.0)) throw InputError("--gt-radius", "", "must be positive, metres");
-  const std::unique_ptr<Dataset> dataset = Open(args.common, c);
+  const std::unique_ptr<datasets::Dataset> dataset = Open(args.common, c);
   for (const std::string& w : dataset->Warnings())
     std::cerr << "loops: warning: " << w << "\n";
-  loops::LoopsRun run;
+  report::LoopsRun run;
   run.log = args.common.log;
   run.frames = dataset->Size();
-  run.gt_frames = loops::GroundTruthPerFrame(*dataset);
+  run.gt_frames = datasets::GroundTruthPerFrame(*dataset);
   if (args.keyframes_from_gt && !dataset->GroundTruth()) {
     throw InputError(args.common.log, "",
                      "--keyframes-from-gt needs ground truth (give --gt FILE)");
@@ -102,31 +102,31 @@ int RunLoops(const LoopsArgs& args) {
   auto start = Clock::now();
   run.keyframe_source = args.keyframes_from_gt ? "ground truth every 0.5 m / 10 deg" : "frontend";
   run.keyframes = args.keyframes_from_gt
-                      ? loops::GroundTruthKeyframes(*dataset, run.gt_frames, c.frontend)
-                      : loops::OdometryKeyframes(*dataset, run.gt_frames, c.frontend);
+                      ? slam::GroundTruthKeyframes(*dataset, run.gt_frames, c.frontend)
+                      : slam::OdometryKeyframes(*dataset, run.gt_frames, c.frontend);
   run.keyframes_s = Since(start);
   if (run.keyframes.empty()) throw InputError(args.common.log, "", "gives no keyframe");
   const double span_s = run.keyframes.back().t_s - run.keyframes.front().t_s;
   const double rate = span_s > 0.0 ? static_cast<double>(run.keyframes.size()) / span_s : 10.0;
-  const loop::LoopConfig loop_config = loops::EffectiveLoopConfig(c.loop, c.frontend, rate);
+  const loop::LoopConfig loop_config = slam::EffectiveLoopConfig(c.loop, c.frontend, rate);
   run.mode = loop_config.mode;
   start = Clock::now();
-  run.results = loops::DetectLoops(run.keyframes, vocabulary, dataset->Camera(), loop_config);
+  run.results = slam::DetectLoops(run.keyframes, vocabulary, dataset->Camera(), loop_config);
   run.detection_s = Since(start);
-  for (loops::KeyframeRecord& kf : run.keyframes)
+  for (slam::KeyframeRecord& kf : run.keyframes)
     kf.features = {};
-  LoopMetricsConfig metrics;
+  eval::LoopMetricsConfig metrics;
   metrics.gt_radius_m = args.gt_radius_m;
   metrics.min_gap_s = loop_config.retrieval.min_gap_s;
   metrics.position_only = dataset->GroundTruthPositionsOnly();
-  loops::Evaluate(metrics, &run);
+  report::Evaluate(metrics, &run);
   if (!args.out.empty()) WriteOutputs(args.out, run);
-  std::cout << (args.common.json ? loops::LoopsJson(run) : loops::LoopsText(run));
+  std::cout << (args.common.json ? report::LoopsJson(run) : report::LoopsText(run));
   if (!args.common.json && args.out.empty()) std::cout << "(give -o DIR for loops.csv and plots)\n";
   return 0;
 }
 
-std::size_t CheckedFrame(long long index, const char* option, const Dataset& dataset) {
+std::size_t CheckedFrame(long long index, const char* option, const datasets::Dataset& dataset) {
   if (index < 0 || static_cast<std::size_t>(index) >= dataset.Size()) {
     throw InputError(option, "",
                      "frame " + std::to_string(index) + " is out of range: the log has " +
@@ -150,7 +150,7 @@ struct VerifyReport {
   std::size_t features_query = 0, features_match = 0;
   loop::GeometryResult result;
   loop::GeometryConfig geometry;
-  std::optional<DetectionCheck> check;
+  std::optional<eval::DetectionCheck> check;
   const char* Status() const { return result.ok ? "LOOP_DETECTED" : "NO_GEOMETRICAL_CONSISTENCY"; }
 };
 
@@ -158,7 +158,7 @@ void PrintVerifyJson(const VerifyReport& v) {
   const loop::GeometryDiagnostics& d = v.result.diag;
   const Eigen::Vector3d& t = v.result.T_m_q.translation();
   const Eigen::Quaterniond& q = v.result.T_m_q.quaternion();
-  const auto num = [](double x) { return loops::JsonNumber(x); };
+  const auto num = [](double x) { return report::JsonNumber(x); };
   std::cout << "{\"query\": " << v.query << ", \"match\": " << v.match << ", \"status\": \""
             << v.Status() << "\", \"failed_stage\": "
             << (v.result.ok ? std::string("null")
@@ -213,14 +213,14 @@ void PrintVerifyText(const VerifyReport& v) {
 
 int RunVerify(const VerifyArgs& args) {
   config::FurrowConfig c = LoadSettings(args.common);
-  const std::unique_ptr<Dataset> dataset = Open(args.common, c);
+  const std::unique_ptr<datasets::Dataset> dataset = Open(args.common, c);
   const std::size_t iq = CheckedFrame(args.query, "--query", *dataset);
   const std::size_t im = CheckedFrame(args.match, "--match", *dataset);
   const frontend::StereoFeatures fq =
-      loops::FrameFeatures(dataset->Frame(iq), dataset->Camera(), c.frontend);
+      slam::FrameFeatures(dataset->Frame(iq), dataset->Camera(), c.frontend);
   const frontend::StereoFeatures fm =
-      loops::FrameFeatures(dataset->Frame(im), dataset->Camera(), c.frontend);
-  const loop::LoopConfig lc = loops::EffectiveLoopConfig(c.loop, c.frontend, 10.0);
+      slam::FrameFeatures(dataset->Frame(im), dataset->Camera(), c.frontend);
+  const loop::LoopConfig lc = slam::EffectiveLoopConfig(c.loop, c.frontend, 10.0);
   VerifyReport v;
   v.query = args.query;
   v.match = args.match;
@@ -229,9 +229,9 @@ int RunVerify(const VerifyArgs& args) {
   v.geometry = lc.geometry;
   v.result = loop::VerifyPair(loop::MakeEntryFeatures(fq), loop::MakeEntryFeatures(fm),
                               dataset->Camera(), lc.geometry, lc.mode, lc.geometry.seed);
-  const std::vector<std::optional<Pose>> gt = loops::GroundTruthPerFrame(*dataset);
+  const std::vector<std::optional<Pose>> gt = datasets::GroundTruthPerFrame(*dataset);
   if (gt[iq] && gt[im]) {
-    v.check = CheckDetection(*gt[iq], *gt[im], v.result.has_pose, v.result.T_m_q, {});
+    v.check = eval::CheckDetection(*gt[iq], *gt[im], v.result.has_pose, v.result.T_m_q, {});
   }
   if (args.common.json) {
     PrintVerifyJson(v);

@@ -18,18 +18,18 @@
 #include <sstream>
 
 #include "commands/commands.hpp"
-#include "furrow/apps/dataset.hpp"
-#include "furrow/apps/pipeline.hpp"
-#include "furrow/apps/run_evaluation.hpp"
-#include "furrow/apps/trajectory_io.hpp"
 #include "furrow/backend/g2o.hpp"
 #include "furrow/config/config.hpp"
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/dataset.hpp"
+#include "furrow/datasets/simulated_log.hpp"
+#include "furrow/datasets/trajectory_io.hpp"
+#include "furrow/report/run_report.hpp"
+#include "furrow/slam/ledger.hpp"
+#include "furrow/slam/loop_keyframes.hpp"
+#include "furrow/slam/pipeline.hpp"
 #include "furrow/vocab/io.hpp"
-#include "loops_pipeline.hpp"
-#include "run_outputs.hpp"
-#include "sim_log.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -37,11 +37,9 @@ namespace {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-constexpr int kMissedTarget = 3;
-
 struct RunArgs {
   std::string log, out, config, vocab, gt, gt_frame = "body", calib, align = "se3";
-  BagTopics bag;  ///< --left, --right, --left-info, --right-info, --gt-topic
+  datasets::BagTopics bag;  ///< --left, --right, --left-info, --right-info, --gt-topic
   bool no_loops = false, strict = false;
   std::optional<double> max_ate, max_drift_pct;
   std::optional<int> min_loops;
@@ -64,13 +62,13 @@ double PeakMemoryMb() {
 class Progress {
  public:
   explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) != 0) {}
-  void Step(std::size_t done, const Pipeline& p) {
+  void Step(std::size_t done, const slam::Pipeline& p) {
     if (!tty_ || (done % 10 != 0 && done != total_)) return;
     const double s = std::max(1e-9, std::chrono::duration<double>(Clock::now() - start_).count());
     const double rate = static_cast<double>(done) / s;
     std::fprintf(stderr,
                  "\rrun: frame %zu/%zu, %.1f frames/s, %zu keyframes, %d loops, ETA %.0f s ", done,
-                 total_, rate, p.keyframes().size(), run::AcceptedLoops(p),
+                 total_, rate, p.keyframes().size(), report::AcceptedLoops(p),
                  static_cast<double>(total_ - done) / rate);
   }
   ~Progress() {
@@ -86,9 +84,9 @@ class Progress {
 /// Everything needed before the first frame, checked up front.
 struct Prepared {
   config::FurrowConfig config;
-  std::unique_ptr<Dataset> dataset;
+  std::unique_ptr<datasets::Dataset> dataset;
   std::optional<vocab::Vocabulary> vocabulary;
-  run::RunInfo info;
+  report::RunInfo info;
   eval::EvalConfig eval;
 };
 
@@ -115,21 +113,21 @@ Prepared Prepare(const RunArgs& args) {
     throw InputError("--min-loops", "", "cannot be met with loops off (--no-loops)");
   }
   if (p.config.pipeline.loops) {
-    p.info.vocabulary = loops::ResolveVocabulary(args.vocab);
+    p.info.vocabulary = ResolveVocabulary(args.vocab);
     p.vocabulary = vocab::ReadVocabulary(p.info.vocabulary);
     p.info.vocabulary_checksum = vocab::ChecksumHex(vocab::VocabularyChecksum(*p.vocabulary));
   }
-  DatasetOptions options;
+  datasets::DatasetOptions options;
   options.config = p.config.dataset;
   options.ground_truth = args.gt;
-  options.ground_truth_frame = ParseGroundTruthFrame(args.gt_frame);
+  options.ground_truth_frame = datasets::ParseGroundTruthFrame(args.gt_frame);
   options.calibration = args.calib;
   options.bag = args.bag;
   RequireBagForTopics(args.log, args.bag);
   if (!args.bag.ground_truth.empty() && !args.gt.empty()) {
     throw InputError("--gt-topic", "", "give either --gt FILE or --gt-topic TOPIC, not both");
   }
-  p.dataset = OpenDataset(args.log, options);
+  p.dataset = datasets::OpenDataset(args.log, options);
   if (p.dataset->Size() == 0) throw InputError(args.log, "", "holds no frames");
   p.eval.position_only = p.dataset->GroundTruthPositionsOnly();
   if (args.max_drift_pct && p.eval.position_only) {
@@ -143,10 +141,10 @@ Prepared Prepare(const RunArgs& args) {
         std::string(args.max_ate ? "--max-ate" : "--max-drift-pct") +
             " needs ground truth (the log has none; give --gt FILE, or --gt-topic for a bag)");
   }
-  run::RunInfo& info = p.info;
+  report::RunInfo& info = p.info;
   info.input = args.log;
   info.kind = p.dataset->Kind();
-  info.config = p.config;
+  info.config_yaml = config::ToYaml(p.config);
   info.frames = p.dataset->Size();
   info.command_line = args.command_line;
   info.alignment = eval::AlignmentModeName(p.eval.alignment);
@@ -159,8 +157,8 @@ Prepared Prepare(const RunArgs& args) {
   return p;
 }
 
-PipelineSettings Settings(const config::FurrowConfig& c) {
-  PipelineSettings s;
+slam::PipelineSettings Settings(const config::FurrowConfig& c) {
+  slam::PipelineSettings s;
   s.frontend = c.frontend;
   s.loop = c.loop;
   s.backend = c.backend;
@@ -171,51 +169,56 @@ PipelineSettings Settings(const config::FurrowConfig& c) {
 /// KITTI files pair poses with frames by line number: one pose for every frame of the log, a
 /// frame without a pose (lost, unreadable) holding the last pose before it (the first pose for
 /// frames before it).
-Trajectory EveryFrame(const Pipeline& pipeline, const Trajectory& with_pose) {
+Trajectory EveryFrame(const slam::Pipeline& pipeline, const Trajectory& with_pose) {
   Trajectory out;
   if (with_pose.empty()) return out;
   std::size_t next = 0;  // with_pose holds the frames with a pose, in frame order
-  for (const FrameRecord& f : pipeline.frames()) {
+  for (const slam::FrameRecord& f : pipeline.frames()) {
     if (f.T_w_c_odometry) ++next;
     out.push_back({f.t_s, with_pose[next == 0 ? 0 : next - 1].pose});
   }
   return out;
 }
 
-void WriteOutputs(const std::string& dir, const Pipeline& pipeline, const run::RunInfo& info) {
+void WriteOutputs(const std::string& dir, const slam::Pipeline& pipeline,
+                  const report::RunInfo& info) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw EnvironmentError("cannot create output folder " + dir + ": " + ec.message());
   const fs::path out(dir);
-  WriteTrajectory(out / "trajectory_odometry.txt", pipeline.OdometryTrajectory(),
-                  TrajectoryFormat::kTum);
-  WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(), TrajectoryFormat::kTum);
+  datasets::WriteTrajectory(out / "trajectory_odometry.txt", pipeline.OdometryTrajectory(),
+                            datasets::TrajectoryFormat::kTum);
+  datasets::WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(),
+                            datasets::TrajectoryFormat::kTum);
   if (info.kind == "kitti") {
-    WriteTrajectory(out / "trajectory_odometry.kitti",
-                    EveryFrame(pipeline, pipeline.OdometryTrajectory()), TrajectoryFormat::kKitti);
-    WriteTrajectory(out / "trajectory_loops.kitti", EveryFrame(pipeline, pipeline.Trajectory()),
-                    TrajectoryFormat::kKitti);
+    datasets::WriteTrajectory(out / "trajectory_odometry.kitti",
+                              EveryFrame(pipeline, pipeline.OdometryTrajectory()),
+                              datasets::TrajectoryFormat::kKitti);
+    datasets::WriteTrajectory(out / "trajectory_loops.kitti",
+                              EveryFrame(pipeline, pipeline.Trajectory()),
+                              datasets::TrajectoryFormat::kKitti);
   }
   if (info.kind == "rosbag" && !info.ground_truth.empty()) {
     // The bag's ground truth at the frames' stamps, for other tools (evo, furrow eval).
-    WriteTrajectory(out / "ground_truth.txt", info.ground_truth, TrajectoryFormat::kTum);
+    datasets::WriteTrajectory(out / "ground_truth.txt", info.ground_truth,
+                              datasets::TrajectoryFormat::kTum);
   }
-  WriteFileAtomic(out / "keyframes.csv", run::KeyframesCsv(pipeline));
-  WriteFileAtomic(out / "loops.csv", run::LoopsCsv(pipeline, info));
-  backend::WriteG2o((out / "graph.g2o").string(), run::FinalGraph(pipeline));
-  WriteFileAtomic(out / "run.yaml", run::RunYaml(info));
-  WriteFileAtomic(out / "report.html", run::ReportHtml(pipeline, info));
-  WriteFileAtomic(out / "metrics.json", run::MetricsJson(pipeline, info));
+  WriteFileAtomic(out / "keyframes.csv", report::KeyframesCsv(pipeline));
+  WriteFileAtomic(out / "loops.csv", report::LoopsCsv(pipeline, info));
+  backend::WriteG2o((out / "graph.g2o").string(), report::FinalGraph(pipeline));
+  WriteFileAtomic(out / "run.yaml", report::RunYaml(info));
+  WriteFileAtomic(out / "report.html", report::ReportHtml(pipeline, info));
+  WriteFileAtomic(out / "metrics.json", report::MetricsJson(pipeline, info));
 }
 
 /// The run's targets; returns the exit code (0, or 3 with one line on stderr).
-int CheckTargets(const RunArgs& args, const Pipeline& pipeline, const run::RunInfo& info) {
+int CheckTargets(const RunArgs& args, const slam::Pipeline& pipeline, const report::RunInfo& info) {
   char line[200];
-  if (args.min_loops && run::AcceptedLoops(pipeline) < *args.min_loops) {
+  if (args.min_loops && report::AcceptedLoops(pipeline) < *args.min_loops) {
     std::snprintf(line, sizeof(line), "%d loops accepted < --min-loops %d",
-                  run::AcceptedLoops(pipeline), *args.min_loops);
+                  report::AcceptedLoops(pipeline), *args.min_loops);
     std::cerr << "furrow run: target missed: " << line << "\n";
-    return kMissedTarget;
+    return kTargetMissed;
   }
   const eval::EvalResult* loops = info.evaluation ? &info.evaluation->loops : nullptr;
   if (args.max_ate) {
@@ -223,20 +226,20 @@ int CheckTargets(const RunArgs& args, const Pipeline& pipeline, const run::RunIn
       std::snprintf(line, sizeof(line), "ATE %.4f m > --max-ate %g m",
                     loops && loops->valid ? loops->ate.rmse : std::nan(""), *args.max_ate);
       std::cerr << "furrow run: target missed: " << line << "\n";
-      return kMissedTarget;
+      return kTargetMissed;
     }
   }
   if (args.max_drift_pct) {
     if (!loops || !loops->valid || !loops->kitti) {
       std::cerr << "furrow run: target missed: --max-drift-pct cannot be checked: the "
                    "trajectory is shorter than the shortest KITTI segment (100 m)\n";
-      return kMissedTarget;
+      return kTargetMissed;
     }
     if (!(loops->kitti->t_err_pct <= *args.max_drift_pct)) {
       std::snprintf(line, sizeof(line), "KITTI drift %.3f %% > --max-drift-pct %g %%",
                     loops->kitti->t_err_pct, *args.max_drift_pct);
       std::cerr << "furrow run: target missed: " << line << "\n";
-      return kMissedTarget;
+      return kTargetMissed;
     }
   }
   return 0;
@@ -250,8 +253,8 @@ std::string Ate(const eval::EvalResult& r) {
 
 /// The run itself: the pipeline after Finish() and what the outputs need besides it.
 struct Outcome {
-  std::unique_ptr<Pipeline> pipeline;
-  run::RunInfo info;
+  std::unique_ptr<slam::Pipeline> pipeline;
+  report::RunInfo info;
 };
 
 /// After the last frame: the final solve, the evaluation against ground truth, peak memory.
@@ -260,11 +263,12 @@ void Conclude(Prepared& p, Clock::time_point start, Outcome* o) {
   o->info.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   if (p.dataset->GroundTruth()) {
     o->info.ground_truth = *p.dataset->GroundTruth();
-    LoopMetricsConfig metrics;
+    eval::LoopMetricsConfig metrics;
     metrics.min_gap_s = p.config.loop.retrieval.min_gap_s;
     metrics.position_only = p.eval.position_only;
-    o->info.evaluation = EvaluateRun(*o->pipeline, o->info.ground_truth,
-                                     loops::GroundTruthPerFrame(*p.dataset), p.eval, metrics);
+    o->info.evaluation =
+        slam::EvaluateRun(*o->pipeline, o->info.ground_truth,
+                          datasets::GroundTruthPerFrame(*p.dataset), p.eval, metrics);
   }
   o->info.peak_memory_mb = PeakMemoryMb();
 }
@@ -273,9 +277,9 @@ Outcome Execute(const RunArgs& args, Prepared& p) {
   Outcome o;
   o.info = std::move(p.info);
   const auto start = Clock::now();
-  o.pipeline = std::make_unique<Pipeline>(
+  o.pipeline = std::make_unique<slam::Pipeline>(
       p.dataset->Camera(), p.vocabulary ? &*p.vocabulary : nullptr, Settings(p.config));
-  Pipeline& pipeline = *o.pipeline;
+  slam::Pipeline& pipeline = *o.pipeline;
   {
     Progress progress(p.dataset->Size());
     for (std::size_t i = 0; i < p.dataset->Size(); ++i) {
@@ -307,20 +311,21 @@ Outcome Execute(const RunArgs& args, Prepared& p) {
   return o;
 }
 
-void PrintSummary(const Pipeline& pipeline, const run::RunInfo& info, const std::string& out) {
+void PrintSummary(const slam::Pipeline& pipeline, const report::RunInfo& info,
+                  const std::string& out) {
   std::printf(
       "run: %zu frames (%zu tracked, %zu lost, %zu unreadable), %d segment(s), %zu "
       "keyframes, %.1f m\n",
-      info.frames, run::TrackedFrames(pipeline), run::LostFrames(pipeline), info.unreadable,
-      run::Segments(pipeline), pipeline.keyframes().size(), run::LengthM(pipeline, info));
+      info.frames, report::TrackedFrames(pipeline), report::LostFrames(pipeline), info.unreadable,
+      report::Segments(pipeline), pipeline.keyframes().size(), report::LengthM(pipeline, info));
   std::printf("loops: %zu candidates verified, %d accepted, %d rejected\n", pipeline.loops().size(),
-              run::AcceptedLoops(pipeline), run::RejectedLoops(pipeline));
+              report::AcceptedLoops(pipeline), report::RejectedLoops(pipeline));
   if (info.evaluation) {
-    const RunEvaluation& e = *info.evaluation;
+    const slam::RunEvaluation& e = *info.evaluation;
     std::printf("ATE (%s): odometry %s -> with loops %s\n", info.alignment.c_str(),
                 Ate(e.odometry).c_str(), Ate(e.loops).c_str());
     int helpful = 0, neutral = 0, harmful = 0;
-    for (const LedgerEntry& l : e.ledger) {
+    for (const slam::LedgerEntry& l : e.ledger) {
       if (!l.accepted) continue;
       helpful += l.verdict == "helpful";
       neutral += l.verdict == "neutral";
@@ -328,7 +333,7 @@ void PrintSummary(const Pipeline& pipeline, const run::RunInfo& info, const std:
     }
     std::printf("accepted loops: %d helpful, %d neutral, %d harmful\n", helpful, neutral, harmful);
   }
-  std::cout << run::TimingTable(pipeline, info);
+  std::cout << report::TimingTable(pipeline, info);
   std::printf("outputs in %s; metrics: %s; report: %s\n", out.c_str(),
               (fs::path(out) / "metrics.json").c_str(), (fs::path(out) / "report.html").c_str());
 }
@@ -368,7 +373,7 @@ DemoLog FindDemoLog(const DemoArgs& args, const sim::Simulator& simulator) {
   std::ifstream in(log.dir / "complete.yaml");
   std::stringstream cached;
   cached << in.rdbuf();
-  log.cached = in.good() && cached.str() == WorldYaml(simulator);
+  log.cached = in.good() && cached.str() == datasets::WorldYaml(simulator);
   return log;
 }
 
@@ -380,7 +385,7 @@ int DemoCommand(const DemoArgs& args) {
   const sim::Simulator simulator(sim_config);
   RunArgs run;
   run.out = args.out;
-  run.vocab = loops::ResolveVocabulary(args.vocab);  // before the simulation: fail early
+  run.vocab = ResolveVocabulary(args.vocab);  // before the simulation: fail early
   const DemoLog log = FindDemoLog(args, simulator);
   run.log = log.dir.string();
   run.command_line = "furrow run " + run.log + " -o " + args.out;
@@ -397,16 +402,16 @@ int DemoCommand(const DemoArgs& args) {
     fs::remove(log.dir / "complete.yaml", ec);
     const vocab::Vocabulary vocabulary = vocab::ReadVocabulary(run.vocab);
     const auto start = Clock::now();
-    o.pipeline = std::make_unique<Pipeline>(simulator.Camera(), &vocabulary,
-                                            Settings(config::FurrowConfig{}));
+    o.pipeline = std::make_unique<slam::Pipeline>(simulator.Camera(), &vocabulary,
+                                                  Settings(config::FurrowConfig{}));
     {
       Progress progress(simulator.size());
-      WriteSimulatedLog(
+      datasets::WriteSimulatedLog(
           simulator, run.log, /*force=*/true,
           [&](const sim::SimFrame& f) { o.pipeline->Feed(f.stereo); },
           [&](std::size_t done) { progress.Step(done, *o.pipeline); });
     }
-    WriteFileAtomic(log.dir / "complete.yaml", WorldYaml(simulator));
+    WriteFileAtomic(log.dir / "complete.yaml", datasets::WorldYaml(simulator));
     std::printf("demo: simulated %zu stereo pairs of the field into %s (cached for next time)\n",
                 simulator.size(), run.log.c_str());
     Prepared p = Prepare(run);
@@ -414,13 +419,13 @@ int DemoCommand(const DemoArgs& args) {
     Conclude(p, start, &o);
   }
   WriteOutputs(run.out, *o.pipeline, o.info);
-  const Pipeline& pipeline = *o.pipeline;
+  const slam::Pipeline& pipeline = *o.pipeline;
   std::printf("\nfurrow demo: the default field, %.0f s of stereo at %gx scale (%dx%d)\n",
               o.info.data_s, args.scale, simulator.Camera().width, simulator.Camera().height);
-  std::printf("  distance travelled     %8.1f m\n", run::LengthM(pipeline, o.info));
+  std::printf("  distance travelled     %8.1f m\n", report::LengthM(pipeline, o.info));
   std::printf("  keyframes              %8zu\n", pipeline.keyframes().size());
-  std::printf("  loops accepted         %8d\n", run::AcceptedLoops(pipeline));
-  std::printf("  loops rejected         %8d\n", run::RejectedLoops(pipeline));
+  std::printf("  loops accepted         %8d\n", report::AcceptedLoops(pipeline));
+  std::printf("  loops rejected         %8d\n", report::RejectedLoops(pipeline));
   if (o.info.evaluation) {
     std::printf("  ATE without loops      %10.3f m\n", o.info.evaluation->odometry.ate.rmse);
     std::printf("  ATE with loops         %10.3f m\n", o.info.evaluation->loops.ate.rmse);

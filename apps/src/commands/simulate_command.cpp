@@ -13,8 +13,8 @@
 
 #include "commands/commands.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/simulated_log.hpp"
 #include "furrow/sim/simulator.hpp"
-#include "sim_log.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -79,8 +79,8 @@ int Run(const SimulateArgs& args) {
   const sim::SimConfig config = CheckedConfig(args);
   const sim::Simulator simulator(config);
   Progress progress(simulator.size());
-  WriteSimulatedLog(simulator, args.out, args.force, {},
-                    [&progress](std::size_t done) { progress.Frame(done); });
+  datasets::WriteSimulatedLog(simulator, args.out, args.force, {},
+                              [&progress](std::size_t done) { progress.Frame(done); });
   progress.End();
   const sim::RevisitStats revisits = sim::CountRevisits(simulator.GroundTruth());
   std::printf(

@@ -16,8 +16,8 @@
 #include <thread>
 
 #include "commands/commands.hpp"
-#include "furrow/apps/dataset.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/dataset.hpp"
 #include "furrow/frontend/features.hpp"
 #include "furrow/vocab/vocab.hpp"
 
@@ -89,7 +89,7 @@ bool IsImage(const fs::path& p) {
 
 /// The left images of a dataset, or the images of a folder, loadable one at a time.
 struct ImageSource {
-  std::unique_ptr<Dataset> dataset;  // or else:
+  std::unique_ptr<datasets::Dataset> dataset;  // or else:
   std::vector<std::string> files;
   std::size_t Size() const { return dataset ? dataset->Size() : files.size(); }
   cv::Mat Load(std::size_t i) const {
@@ -103,7 +103,7 @@ struct ImageSource {
 ImageSource OpenSource(const std::string& path) {
   ImageSource src;
   try {
-    src.dataset = OpenDataset(path);
+    src.dataset = datasets::OpenDataset(path);
     return src;
   } catch (const InputError&) {
     if (!fs::is_directory(path)) throw;

@@ -2,20 +2,21 @@
 // section here and their table in config/src/tables.cpp.
 #pragma once
 
-#include "furrow/apps/config.hpp"
 #include "furrow/backend/config.hpp"
+#include "furrow/datasets/config.hpp"
 #include "furrow/frontend/config.hpp"
 #include "furrow/loop/config.hpp"
+#include "furrow/slam/config.hpp"
 
 namespace furrow::config {
 
 struct FurrowConfig {
-  apps::DatasetConfig dataset;        ///< section `dataset`
+  datasets::DatasetConfig dataset;    ///< section `dataset`
   frontend::FrontendConfig frontend;  ///< section `frontend` (orb, stereo, tracking, keyframe)
   loop::LoopConfig loop;              ///< section `loop` (mode, retrieval, geometry); the
                                       ///< pyramid scale and RANSAC seed are set by the pipeline
   backend::BackendConfig backend;     ///< section `backend`
-  apps::PipelineConfig pipeline;      ///< section `pipeline` (furrow run)
+  slam::PipelineConfig pipeline;      ///< section `pipeline` (furrow run)
 };
 
 }  // namespace furrow::config

@@ -1,0 +1,37 @@
+// Line-oriented text parsing shared by the dataset readers and the trajectory files: every
+// failure is an InputError naming the file, the line and the reason.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace furrow::datasets::detail {
+
+/// One non-empty line of a text file, with `#` comments and surrounding blanks removed.
+struct TextLine {
+  int number = 0;  ///< 1-based line number in the file
+  std::string text;
+};
+
+/// "line 12".
+std::string LineLocation(int number);
+/// Reads the data lines of a text file. Throws InputError when it cannot be opened.
+std::vector<TextLine> ReadDataLines(const std::string& path);
+/// Splits on whitespace (sep == ' ') or on `sep`, trimming each field.
+std::vector<std::string> SplitFields(const std::string& text, char sep = ' ');
+/// Parses a whole field as a finite number; what names the field in the error ("field 3").
+double ParseNumber(const std::string& field, const std::string& file, int line,
+                   const std::string& what);
+/// Parses a nanosecond stamp ("1403715273262142976" or with a fraction) into seconds, keeping
+/// the precision a double allows.
+double ParseNanoseconds(const std::string& field, const std::string& file, int line);
+/// Nanoseconds of a stamp in seconds, as an integer string (inverse of ParseNanoseconds).
+std::string FormatNanoseconds(double t_s);
+/// Shortest text that reads back as exactly v.
+std::string FormatExact(double v);
+/// printf-style "%.9f".
+std::string FormatFixed9(double v);
+/// printf-style "%.*f" with `digits` decimals.
+std::string FormatFixed(double v, int digits);
+
+}  // namespace furrow::datasets::detail

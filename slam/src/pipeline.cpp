@@ -1,0 +1,328 @@
+// The pipeline of `furrow run` (pipeline.hpp): frontend -> loop detector -> pose graph.
+#include "furrow/slam/pipeline.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "furrow/core/errors.hpp"
+#include "furrow/frontend/keyframe.hpp"
+#include "furrow/loop/detector.hpp"
+
+namespace furrow::slam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+/// Inverse of a symmetric positive (semi-)definite information matrix; eigenvalues are floored
+/// at 1e-12 of the largest so that a rank-deficient one gives a large, finite covariance.
+Matrix6d CovarianceOf(const Matrix6d& information) {
+  const Matrix6d sym = 0.5 * (information + information.transpose());
+  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(sym);
+  Vector6d values = eig.eigenvalues();
+  const double floor = std::max(1e-300, 1e-12 * values.maxCoeff());
+  for (int i = 0; i < 6; ++i)
+    values(i) = 1.0 / std::max(values(i), floor);
+  return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[48];
+  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
+  return buf;
+}
+
+/// Bitwise equality: "not moved by the loops" keeps odometry poses exact.
+bool SamePose(const Pose& a, const Pose& b) {
+  return a.translation() == b.translation() && a.quaternion().coeffs() == b.quaternion().coeffs();
+}
+
+const char* FailedGeometryStage(const loop::GeometryDiagnostics& d) {
+  if (d.matches_right < 0) return "left ratio matches";
+  if (d.four_way < 0) return "right ratio matches";
+  if (d.in_band < 0) return "4-way matches";
+  if (d.ransac_inliers < 0) return "points in the depth band";
+  return "PnP inliers";
+}
+
+}  // namespace
+
+const char* ToString(LoopDecision decision) {
+  switch (decision) {
+    case LoopDecision::kAccepted:
+      return "accepted";
+    case LoopDecision::kRejectedGeometry:
+      return "rejected_geometry";
+    case LoopDecision::kRejectedOdometry:
+      return "rejected_odometry";
+    case LoopDecision::kRejectedBackend:
+      return "rejected_backend";
+  }
+  return "unknown";
+}
+
+std::pair<Pose, Matrix6d> ComposeOdometry(
+    const std::vector<std::optional<frontend::OdometryEdge>>& edges, std::int64_t m,
+    std::int64_t q) {
+  FURROW_CHECK(m >= 0 && m <= q && q < static_cast<std::int64_t>(edges.size()),
+               "odometry chain out of range");
+  Pose T = Pose::Identity();
+  Matrix6d cov = Matrix6d::Zero();
+  for (std::int64_t k = m + 1; k <= q; ++k) {
+    const std::optional<frontend::OdometryEdge>& e = edges[static_cast<std::size_t>(k)];
+    FURROW_CHECK(e.has_value(), "odometry chain broken at keyframe " + std::to_string(k));
+    // T' = T * E with delta = (dp, dtheta) as in keyframe.hpp: dp' = dp + R dp_E - R [t_E]x
+    // dtheta, dtheta' = R_E^T dtheta + dtheta_E.
+    const Eigen::Matrix3d R = T.rotation();
+    const Eigen::Matrix3d R_e = e->T_prev_cur.rotation();
+    Matrix6d J1 = Matrix6d::Identity();
+    J1.block<3, 3>(0, 3) = -R * Hat(e->T_prev_cur.translation());
+    J1.block<3, 3>(3, 3) = R_e.transpose();
+    Matrix6d J2 = Matrix6d::Identity();
+    J2.block<3, 3>(0, 0) = R;
+    cov = J1 * cov * J1.transpose() + J2 * CovarianceOf(e->information) * J2.transpose();
+    T = T * e->T_prev_cur;
+  }
+  return {T, cov};
+}
+
+LoopCheck CheckLoopWithOdometry(const std::vector<std::optional<frontend::OdometryEdge>>& edges,
+                                std::int64_t m, std::int64_t q, const Pose& T_m_q,
+                                const Matrix6d& information, const PipelineConfig& config) {
+  const auto [T_odo, cov_odo] = ComposeOdometry(edges, m, q);
+  LoopCheck out;
+  const Vector6d e = frontend::TangentError(T_odo, T_m_q);
+  out.correction_m = e.head<3>().norm();
+  out.correction_deg = e.tail<3>().norm() * 180.0 / M_PI;
+  for (std::int64_t k = m + 1; k <= q; ++k)
+    out.path_m += edges[static_cast<std::size_t>(k)]->T_prev_cur.translation().norm();
+  const double sigma_t = config.drift_allowance_pct / 100.0 * out.path_m;
+  const double sigma_r = config.drift_allowance_deg_per_100m * M_PI / 180.0 * out.path_m / 100.0;
+  Matrix6d S = cov_odo + CovarianceOf(information);
+  S.diagonal().head<3>().array() += sigma_t * sigma_t;
+  S.diagonal().tail<3>().array() += sigma_r * sigma_r;
+  out.chi2 = e.dot(S.ldlt().solve(e));
+  return out;
+}
+
+Pipeline::Pipeline(const StereoCamera& camera, const vocab::Vocabulary* vocabulary,
+                   const PipelineSettings& settings)
+    : camera_(camera), settings_(settings) {
+  settings_.loop.geometry.scale_factor = settings_.frontend.orb.scale_factor;
+  odometry_ = std::make_unique<frontend::Odometry>(camera_, settings_.frontend);
+  if (settings_.pipeline.loops) {
+    FURROW_CHECK(vocabulary != nullptr, "the pipeline needs a vocabulary to close loops");
+    detector_ = std::make_unique<loop::Detector>(*vocabulary, camera_, settings_.loop);
+  }
+  optimizer_ = std::make_unique<backend::PoseGraphOptimizer>(settings_.backend);
+}
+
+Pipeline::~Pipeline() = default;
+
+const FrameRecord& Pipeline::Feed(const StereoFrame& frame) {
+  const auto start = Clock::now();
+  frontend::TrackResult r = odometry_->Track(frame);
+  timer_.Add("extract_left", r.times.extract_left);
+  timer_.Add("extract_right", r.times.extract_right);
+  timer_.Add("stereo", r.times.stereo);
+  timer_.Add("tracking", r.times.tracking);
+  timer_.Add("frontend", r.times.total);
+  FrameRecord rec;
+  rec.index = frame.index;
+  rec.t_s = frame.t_s;
+  rec.status = r.status;
+  rec.reason = r.reason;
+  rec.inliers = r.counts.inliers;
+  if (r.keyframe) AddKeyframe(r, frame.index);
+  if (r.T_w_c) {
+    rec.segment = r.segment;
+    rec.T_w_c_odometry = *r.T_w_c;
+    FURROW_CHECK(current_keyframe_ >= 0 &&
+                     keyframes_[static_cast<std::size_t>(current_keyframe_)].segment == r.segment,
+                 "a tracked frame without a keyframe in its segment");
+    rec.keyframe_id = current_keyframe_;
+    rec.T_kf_c =
+        keyframes_[static_cast<std::size_t>(current_keyframe_)].T_w_c_odometry.Inverse() * *r.T_w_c;
+  }
+  frames_.push_back(std::move(rec));
+  timer_.Add("frame", MsSince(start));
+  return frames_.back();
+}
+
+const FrameRecord& Pipeline::FeedGap(std::size_t index, double t_s) {
+  FrameRecord rec;
+  rec.index = index;
+  rec.t_s = t_s;
+  rec.gap = true;
+  rec.reason = "image unreadable";
+  frames_.push_back(std::move(rec));
+  return frames_.back();
+}
+
+void Pipeline::AddKeyframe(frontend::TrackResult& r, std::size_t frame_index) {
+  frontend::Keyframe& kf = *r.keyframe;
+  FURROW_CHECK(kf.id == static_cast<std::int64_t>(keyframes_.size()),
+               "keyframe ids must count up from 0");
+  KeyframeNode node;
+  node.id = kf.id;
+  node.frame_index = frame_index;
+  node.t_s = kf.t_s;
+  node.segment = kf.segment;
+  node.T_w_c_odometry = kf.T_w_c;
+  node.stereo_points = static_cast<int>(kf.features.points_c.size());
+  keyframes_.push_back(node);
+  edges_.push_back(r.edge);
+  current_keyframe_ = kf.id;
+  optimizer_->AddNode(kf.id, kf.T_w_c);
+  if (r.edge) {
+    optimizer_->AddEdge(r.edge->prev_id, r.edge->cur_id, r.edge->T_prev_cur, r.edge->information,
+                        EdgeKind::kOdometry);
+  }
+  if (!detector_) return;
+  const auto start = Clock::now();
+  loop::LoopResult result = detector_->Process(kf);
+  timer_.Add("loop_detection", MsSince(start));
+  detections_.push_back(result);
+  if (result.status == loop::LoopStatus::kLoopDetected ||
+      result.status == loop::LoopStatus::kNoGeometricalConsistency) {
+    HandleLoop(result);
+  }
+}
+
+void Pipeline::HandleLoop(const loop::LoopResult& result) {
+  LoopCandidate c;
+  c.result = result;
+  const loop::GeometryDiagnostics& d = result.geometry;
+  if (result.status != loop::LoopStatus::kLoopDetected) {
+    c.decision = LoopDecision::kRejectedGeometry;
+    c.reason = std::string("geometric check failed at ") + FailedGeometryStage(d) + " (" +
+               std::to_string(result.entries_tried) + " entries tried)";
+    loops_.push_back(std::move(c));
+    return;
+  }
+  if (!result.has_pose || result.information.isZero(0.0)) {
+    c.decision = LoopDecision::kRejectedGeometry;
+    c.reason = std::string("mode ") + loop::ToString(settings_.loop.mode) +
+               " gives no relative pose with information for the graph";
+    loops_.push_back(std::move(c));
+    return;
+  }
+  const std::int64_t m = result.match_id, q = result.query_id;
+  const KeyframeNode& km = keyframes_[static_cast<std::size_t>(m)];
+  const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(q)];
+  if (km.segment == kq.segment) {
+    const LoopCheck check =
+        CheckLoopWithOdometry(edges_, m, q, result.T_m_q, result.information, settings_.pipeline);
+    c.chi2 = check.chi2;
+    c.correction_m = check.correction_m;
+    c.correction_deg = check.correction_deg;
+    if (!(c.chi2 <= settings_.pipeline.loop_chi2)) {
+      c.decision = LoopDecision::kRejectedOdometry;
+      c.reason = "odometry check: chi2 " + Fixed(c.chi2, 1) + " > " +
+                 Fixed(settings_.pipeline.loop_chi2, 2) + " (correction " +
+                 Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
+      loops_.push_back(std::move(c));
+      return;
+    }
+  }
+  c.edge_id = optimizer_->AddEdge(m, q, result.T_m_q, result.information, EdgeKind::kLoop);
+  loops_.push_back(std::move(c));
+  Optimise();
+}
+
+void Pipeline::Optimise() {
+  const auto start = Clock::now();
+  last_summary_ = optimizer_->Optimize();
+  timer_.Add("backend", MsSince(start));
+  ++optimisations_;
+  solution_.clear();
+  for (const auto& [id, node] : optimizer_->graph().nodes)
+    solution_[id] = node.T_w_k;
+  UpdateDecisions();
+}
+
+void Pipeline::UpdateDecisions() {
+  std::map<std::int64_t, const backend::RejectedLoop*> rejected;
+  for (const backend::RejectedLoop& r : last_summary_->rejected_loops)
+    rejected[r.edge_id] = &r;
+  for (LoopCandidate& c : loops_) {
+    if (c.edge_id < 0) continue;
+    const auto it = rejected.find(c.edge_id);
+    if (it != rejected.end()) {
+      c.decision = LoopDecision::kRejectedBackend;
+      c.reason = "backend outlier rejection: " + it->second->reason;
+      continue;
+    }
+    c.decision = LoopDecision::kAccepted;
+    const KeyframeNode& km = keyframes_[static_cast<std::size_t>(c.result.match_id)];
+    const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(c.result.query_id)];
+    c.reason = std::isfinite(c.chi2)
+                   ? "odometry check chi2 " + Fixed(c.chi2, 2) +
+                         " <= " + Fixed(settings_.pipeline.loop_chi2, 2) + ", kept by the backend"
+                   : "connects tracking segments " + std::to_string(km.segment) + " and " +
+                         std::to_string(kq.segment) + " (no odometry to check against)";
+  }
+}
+
+void Pipeline::Finish() {
+  for (const LoopCandidate& c : loops_) {
+    if (c.edge_id >= 0) {
+      Optimise();
+      return;
+    }
+  }
+}
+
+std::map<std::int64_t, Pose> Pipeline::KeyframePoses() const {
+  std::map<std::int64_t, Pose> out;
+  for (const KeyframeNode& k : keyframes_) {
+    const auto it = solution_.find(k.id);
+    if (it != solution_.end()) {
+      out[k.id] = it->second;
+    } else if (k.id > 0 && keyframes_[static_cast<std::size_t>(k.id - 1)].segment == k.segment &&
+               !SamePose(out[k.id - 1],
+                         keyframes_[static_cast<std::size_t>(k.id - 1)].T_w_c_odometry)) {
+      const KeyframeNode& prev = keyframes_[static_cast<std::size_t>(k.id - 1)];
+      out[k.id] = out[prev.id] * prev.T_w_c_odometry.Inverse() * k.T_w_c_odometry;
+    } else {
+      out[k.id] = k.T_w_c_odometry;
+    }
+  }
+  return out;
+}
+
+furrow::Trajectory Pipeline::FrameTrajectory(const std::map<std::int64_t, Pose>& T_w_k) const {
+  std::map<std::int64_t, Pose> poses = KeyframePoses();
+  for (const auto& [id, pose] : T_w_k)
+    poses[id] = pose;
+  furrow::Trajectory out;
+  out.reserve(frames_.size());
+  for (const FrameRecord& f : frames_) {
+    if (!f.T_w_c_odometry) continue;
+    const Pose& kf = poses.at(f.keyframe_id);
+    const Pose& odo = keyframes_[static_cast<std::size_t>(f.keyframe_id)].T_w_c_odometry;
+    // A keyframe the loops did not move keeps its frames' odometry poses bit for bit.
+    out.push_back({f.t_s, SamePose(kf, odo) ? *f.T_w_c_odometry : kf * f.T_kf_c});
+  }
+  return out;
+}
+
+furrow::Trajectory Pipeline::Trajectory() const {
+  return FrameTrajectory({});
+}
+
+furrow::Trajectory Pipeline::OdometryTrajectory() const {
+  furrow::Trajectory out;
+  out.reserve(frames_.size());
+  for (const FrameRecord& f : frames_) {
+    if (f.T_w_c_odometry) out.push_back({f.t_s, *f.T_w_c_odometry});
+  }
+  return out;
+}
+
+}  // namespace furrow::slam

@@ -1,0 +1,146 @@
+// End-to-end accuracy tests of the pipeline (issue 9) on the simulated field at half scale, fed
+// frame by frame through the streaming API straight from the renderer (no files): loops cut the
+// ATE to at most 0.3 of the odometry's with no harmful loop; loops off gives the odometry
+// exactly; two runs are identical; a 2-second black gap splits the run into segments that a loop
+// joins again. Figures are printed as "[ pipeline ]" lines.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "furrow/sim/simulator.hpp"
+#include "furrow/slam/ledger.hpp"
+#include "furrow/slam/pipeline.hpp"
+#include "furrow/vocab/io.hpp"
+
+namespace furrow::slam {
+namespace {
+
+const vocab::Vocabulary& Vocabulary() {
+  static const vocab::Vocabulary v = vocab::ReadVocabulary(FURROW_DEFAULT_VOCAB);
+  return v;
+}
+
+sim::SimConfig Field(double duration_s) {
+  sim::SimConfig c;
+  c.scale = 0.5;
+  c.duration_s = duration_s;
+  return c;
+}
+
+std::vector<std::optional<Pose>> GroundTruthFrames(const sim::Simulator& s) {
+  std::vector<std::optional<Pose>> out;
+  for (const StampedPose& p : s.GroundTruth())
+    out.push_back(p.pose);
+  return out;
+}
+
+/// Feeds every frame to every pipeline (rendered once), then finishes them.
+void FeedAll(const sim::Simulator& simulator, const std::vector<Pipeline*>& pipelines) {
+  for (std::size_t i = 0; i < simulator.size(); ++i) {
+    const sim::SimFrame f = simulator.Render(i);
+    for (Pipeline* p : pipelines)
+      p->Feed(f.stereo);
+  }
+  for (Pipeline* p : pipelines)
+    p->Finish();
+}
+
+void ExpectIdentical(const Trajectory& a, const Trajectory& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].t_s, b[i].t_s) << what << " pose " << i;
+    ASSERT_EQ(a[i].pose.translation(), b[i].pose.translation()) << what << " pose " << i;
+    ASSERT_EQ(a[i].pose.quaternion().coeffs(), b[i].pose.quaternion().coeffs())
+        << what << " pose " << i;
+  }
+}
+
+int Accepted(const Pipeline& p) {
+  int n = 0;
+  for (const LoopCandidate& c : p.loops())
+    n += c.decision == LoopDecision::kAccepted;
+  return n;
+}
+
+TEST(PipelineSim, FieldLoopsCutTheErrorAndLoopsOffIsTheOdometry) {
+  const sim::Simulator simulator(Field(180.0));
+  PipelineSettings with_loops, without;
+  without.pipeline.loops = false;
+  Pipeline loops(simulator.Camera(), &Vocabulary(), with_loops);
+  Pipeline odometry(simulator.Camera(), nullptr, without);
+  FeedAll(simulator, {&loops, &odometry});
+
+  // Loops off: the loop-corrected trajectory is the odometry, bit for bit, and the frontend is
+  // not affected by the loop module.
+  ExpectIdentical(odometry.Trajectory(), odometry.OdometryTrajectory(), "no-loops trajectory");
+  ExpectIdentical(odometry.OdometryTrajectory(), loops.OdometryTrajectory(), "odometry");
+
+  const RunEvaluation e = EvaluateRun(loops, simulator.GroundTruth(), GroundTruthFrames(simulator),
+                                      eval::EvalConfig{}, eval::LoopMetricsConfig{});
+  ASSERT_TRUE(e.odometry.valid && e.loops.valid);
+  int harmful = 0, helpful = 0, wrong = 0;
+  for (const LedgerEntry& l : e.ledger) {
+    if (!l.accepted) continue;
+    harmful += l.verdict == "harmful";
+    helpful += l.verdict == "helpful";
+    wrong += l.check.evaluated && !l.check.correct;
+  }
+  std::printf(
+      "[ pipeline ] field 180 s, scale 0.5: %zu keyframes, %zu candidates, %d accepted (%d wrong, "
+      "%d helpful, %d harmful); ATE odometry %.4f m -> loops %.4f m (ratio %.3f); KITTI t_err "
+      "%.3f %% -> %.3f %%\n",
+      loops.keyframes().size(), loops.loops().size(), Accepted(loops), wrong, helpful, harmful,
+      e.odometry.ate.rmse, e.loops.ate.rmse, e.loops.ate.rmse / e.odometry.ate.rmse,
+      e.odometry.kitti ? e.odometry.kitti->t_err_pct : -1.0,
+      e.loops.kitti ? e.loops.kitti->t_err_pct : -1.0);
+  EXPECT_GE(Accepted(loops), 3);
+  EXPECT_LE(e.loops.ate.rmse, 0.3 * e.odometry.ate.rmse);
+  EXPECT_EQ(harmful, 0);
+  EXPECT_EQ(wrong, 0);
+  EXPECT_EQ(e.detected.wrong, 0);
+}
+
+TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemAndRunsAreDeterministic) {
+  sim::SimConfig c = Field(60.0);
+  c.blackout_start_s = 20.0;
+  c.blackout_duration_s = 2.0;
+  const sim::Simulator simulator(c);
+  Pipeline a(simulator.Camera(), &Vocabulary(), PipelineSettings{});
+  Pipeline b(simulator.Camera(), &Vocabulary(), PipelineSettings{});
+  FeedAll(simulator, {&a, &b});
+
+  // Deterministic: the same frames give the same everything.
+  ExpectIdentical(a.Trajectory(), b.Trajectory(), "loop-corrected trajectory");
+  ASSERT_EQ(a.loops().size(), b.loops().size());
+  for (std::size_t i = 0; i < a.loops().size(); ++i) {
+    EXPECT_EQ(a.loops()[i].decision, b.loops()[i].decision) << i;
+    EXPECT_EQ(a.loops()[i].result.T_m_q.translation(), b.loops()[i].result.T_m_q.translation());
+  }
+
+  // The gap: frames without a pose, then a new segment; a loop across the two segments.
+  std::size_t lost = 0;
+  for (const FrameRecord& f : a.frames())
+    lost += f.T_w_c_odometry ? 0 : 1;
+  int segments = 0, joining = 0;
+  for (const KeyframeNode& k : a.keyframes())
+    segments = std::max(segments, k.segment + 1);
+  for (const LoopCandidate& l : a.loops()) {
+    if (l.decision != LoopDecision::kAccepted) continue;
+    joining += a.keyframes()[l.result.query_id].segment != a.keyframes()[l.result.match_id].segment;
+  }
+  const RunEvaluation e = EvaluateRun(a, simulator.GroundTruth(), GroundTruthFrames(simulator),
+                                      eval::EvalConfig{}, eval::LoopMetricsConfig{});
+  std::printf(
+      "[ pipeline ] field 60 s with a black gap at 20-22 s: %zu frames without a pose, %d "
+      "segments, %d accepted loops (%d across segments); ATE odometry %.4f m -> loops %.4f m\n",
+      lost, segments, Accepted(a), joining, e.odometry.ate.rmse, e.loops.ate.rmse);
+  EXPECT_GE(lost, 18u);  // 20 black frames (the first one after may still be lost)
+  EXPECT_LE(lost, 24u);
+  EXPECT_EQ(segments, 2);
+  EXPECT_GE(joining, 1);
+  ASSERT_TRUE(e.loops.valid);
+  EXPECT_LT(e.loops.ate.rmse, e.odometry.ate.rmse);
+}
+
+}  // namespace
+}  // namespace furrow::slam
