@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include "furrow/core/errors.hpp"
 #include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/dataset.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
@@ -39,7 +40,10 @@ class Source {
         rest = colon == std::string::npos ? "" : rest.substr(colon + 1);
         return head;
       };
-      config.scenario = furrow::sim::ParseScenario(next());
+      const std::string name = next();
+      const auto scenario = furrow::EnumFromName(furrow::sim::kScenarioNames, name);
+      if (!scenario) throw furrow::InputError(spec, "", "unknown scenario '" + name + "'");
+      config.scenario = *scenario;
       if (!rest.empty()) config.scale = std::stod(next());
       if (!rest.empty()) config.duration_s = std::stod(next());
       sim_ = std::make_unique<furrow::sim::Simulator>(config);

@@ -3,12 +3,12 @@
 // (field, headlands, turns). Prints wall-clock rates and, since a busy machine slows the wall
 // clock, the process CPU time per pair as well.
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <string>
 
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/sim/simulator.hpp"
 
 namespace {
@@ -24,16 +24,15 @@ void Bench(furrow::sim::Scenario scenario, double scale, int threads, int frames
   config.scenario = scenario;
   config.scale = scale;
   config.threads = threads;
-  const auto t_build = std::chrono::steady_clock::now();
+  const furrow::Stopwatch building;
   const furrow::sim::Simulator sim(config);
-  const double build_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
+  const double build_s = building.ElapsedS();
   const std::size_t step = sim.size() / static_cast<std::size_t>(frames);
-  const auto t0 = std::chrono::steady_clock::now();
+  const furrow::Stopwatch rendering;
   const double cpu0 = CpuSeconds();
   for (int k = 0; k < frames; ++k)
     sim.Render(static_cast<std::size_t>(k) * step);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = rendering.ElapsedS();
   const double cpu = CpuSeconds() - cpu0;
   std::printf(
       "%-11s scale %.1f (%4dx%-3d) %d thread%s: %6.1f stereo pairs/s (%5.1f ms CPU per "
@@ -52,10 +51,14 @@ int main(int argc, char** argv) {
     if (arg == "--frames") frames = std::max(1, std::atoi(argv[i + 1]));
     if (arg == "--scenario") scenario = argv[i + 1];
   }
-  const furrow::sim::Scenario s = furrow::sim::ParseScenario(scenario);
+  const auto s = furrow::EnumFromName(furrow::sim::kScenarioNames, scenario);
+  if (!s) {
+    std::fprintf(stderr, "sim_bench: unknown scenario '%s'\n", scenario.c_str());
+    return 2;
+  }
   for (double scale : {0.5, 1.0}) {
     for (int threads : {1, 2})
-      Bench(s, scale, threads, scale < 1.0 ? frames : frames / 2);
+      Bench(*s, scale, threads, scale < 1.0 ? frames : frames / 2);
   }
   return 0;
 }

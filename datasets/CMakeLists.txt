@@ -2,6 +2,7 @@
 # ground truth; trajectory files; a simulated field written as a furrow log.
 furrow_library(furrow_datasets
   SOURCES
+    src/config_fields.cpp
     src/text.cpp
     src/common.cpp
     src/image_dataset.cpp

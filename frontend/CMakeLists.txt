@@ -1,5 +1,6 @@
 furrow_library(furrow_frontend
   SOURCES
+    src/config_fields.cpp
     src/keyframe.cpp
     src/odometry.cpp
     src/orb_describe.cpp

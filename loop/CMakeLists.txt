@@ -2,6 +2,7 @@
 # 4-way stereo geometric check with RANSAC PnP; the frontend's feature types and refinement.
 furrow_library(furrow_loop
   SOURCES
+    src/config_fields.cpp
     src/detector.cpp
     src/matching.cpp
     src/names.cpp

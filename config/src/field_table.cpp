@@ -1,7 +1,6 @@
 // The table-driven YAML reader and writer behind ParseInto / EmitYaml / KeyDocs.
 #include "furrow/config/field_table.hpp"
 
-#include <cmath>
 #include <map>
 #include <set>
 
@@ -190,56 +189,6 @@ void EmitLevel(const std::vector<EmitItem>& items, int indent, const std::vector
 }
 
 }  // namespace
-
-bool Range::Contains(double v) const {
-  const bool above = lo_open ? v > lo : v >= lo;
-  const bool below = hi_open ? v < hi : v <= hi;
-  return above && below;
-}
-
-std::string Range::ToString() const {
-  using detail::FormatNumber;
-  const bool has_lo = std::isfinite(lo);
-  const bool has_hi = std::isfinite(hi);
-  if (has_lo && has_hi) {
-    return (lo_open ? "(" : "[") + FormatNumber(lo) + ", " + FormatNumber(hi) +
-           (hi_open ? ")" : "]");
-  }
-  if (has_lo) return (lo_open ? "> " : ">= ") + FormatNumber(lo);
-  if (has_hi) return (hi_open ? "< " : "<= ") + FormatNumber(hi);
-  return "any";
-}
-
-std::string KindName(FieldKind kind) {
-  switch (kind) {
-    case FieldKind::kDouble:
-      return "double";
-    case FieldKind::kInt:
-      return "int";
-    case FieldKind::kBool:
-      return "bool";
-    case FieldKind::kString:
-      return "string";
-    case FieldKind::kEnum:
-      return "enum";
-  }
-  return "?";
-}
-
-std::string FieldSpec::RangeText() const {
-  switch (kind) {
-    case FieldKind::kDouble:
-    case FieldKind::kInt:
-      return range.ToString();
-    case FieldKind::kBool:
-      return "true, false";
-    case FieldKind::kString:
-      return "any";
-    case FieldKind::kEnum:
-      return Join(choices, ", ");
-  }
-  return "?";
-}
 
 namespace detail {
 

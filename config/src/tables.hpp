@@ -1,6 +1,8 @@
-// The field table of FurrowConfig. To add a module's config: make its struct a member of
-// FurrowConfig (furrow_config.hpp), write its fields function in tables.cpp and list its Section
-// in FurrowTable(). Parsing, ToYaml, AllKeys and the README test follow from the table.
+// The field table of FurrowConfig. To add a key: add the member to the module's config struct
+// and one NumberField/FlagField/... line to the module's *Fields() function beside it. To add a
+// module's config: make its struct a member of FurrowConfig (furrow_config.hpp), declare its
+// fields function in the module and list its Section in FurrowTable() (tables.cpp). Parsing,
+// ToYaml, AllKeys and the README test follow from the table.
 #pragma once
 
 #include <vector>

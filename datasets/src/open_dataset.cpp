@@ -6,13 +6,6 @@
 
 namespace furrow::datasets {
 
-GroundTruthFrame ParseGroundTruthFrame(const std::string& name) {
-  if (name == "body") return GroundTruthFrame::kBody;
-  if (name == "cam0") return GroundTruthFrame::kCamera;
-  throw InputError("--gt-frame", "",
-                   "unknown ground-truth frame '" + name + "' (expected body or cam0)");
-}
-
 std::unique_ptr<Dataset> OpenDataset(const std::string& path, const DatasetOptions& options) {
   namespace fs = std::filesystem;
   std::error_code ec;

@@ -154,24 +154,8 @@ std::string PoseLine(const StampedPose& sp, TrajectoryFormat format) {
 
 }  // namespace
 
-TrajectoryFormat ParseTrajectoryFormat(const std::string& name) {
-  if (name == "tum") return TrajectoryFormat::kTum;
-  if (name == "kitti") return TrajectoryFormat::kKitti;
-  if (name == "euroc") return TrajectoryFormat::kEuroc;
-  throw InputError("--format", "",
-                   "unknown trajectory format '" + name + "' (expected tum, kitti or euroc)");
-}
-
 std::string FormatName(TrajectoryFormat format) {
-  switch (format) {
-    case TrajectoryFormat::kTum:
-      return "tum";
-    case TrajectoryFormat::kKitti:
-      return "kitti";
-    case TrajectoryFormat::kEuroc:
-      return "euroc";
-  }
-  return "unknown";
+  return NameOf(kTrajectoryFormatNames, format);
 }
 
 TrajectoryFormat DetectTrajectoryFormat(const std::string& path) {

@@ -23,29 +23,8 @@ std::vector<Eigen::Vector3d> Positions(const Trajectory& trajectory) {
 
 }  // namespace
 
-std::optional<AlignmentMode> ParseAlignmentMode(const std::string& name) {
-  if (name == "none") return AlignmentMode::kNone;
-  if (name == "se3") return AlignmentMode::kSe3;
-  if (name == "sim3") return AlignmentMode::kSim3;
-  if (name == "origin") return AlignmentMode::kOrigin;
-  if (name == "posyaw") return AlignmentMode::kPosYaw;
-  return std::nullopt;
-}
-
 std::string AlignmentModeName(AlignmentMode mode) {
-  switch (mode) {
-    case AlignmentMode::kNone:
-      return "none";
-    case AlignmentMode::kSe3:
-      return "se3";
-    case AlignmentMode::kSim3:
-      return "sim3";
-    case AlignmentMode::kOrigin:
-      return "origin";
-    case AlignmentMode::kPosYaw:
-      return "posyaw";
-  }
-  return "unknown";
+  return NameOf(kAlignmentModeNames, mode);
 }
 
 // Umeyama, "Least-squares estimation of transformation parameters between two point patterns",

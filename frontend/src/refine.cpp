@@ -58,10 +58,10 @@ double Chi2(const Linearised& lin, const Eigen::Matrix3d& W) {
 /// Gauss-Newton iterations on the inliers; returns the number done.
 int GaussNewton(const std::vector<StereoObservation>& observations,
                 const std::vector<Eigen::Matrix3d>& weights, const std::vector<bool>& inlier,
-                const StereoCamera& camera, bool robust, const TrackingConfig& config,
+                const StereoCamera& camera, bool robust, const RefineOptions& options,
                 Pose* T_m_c) {
   int done = 0;
-  for (; done < config.refine_iterations; ++done) {
+  for (; done < options.iterations; ++done) {
     const Eigen::Matrix3d R_c_m = T_m_c->rotation().transpose();
     Matrix6d H = Matrix6d::Zero();
     Vector6d g = Vector6d::Zero();
@@ -71,7 +71,7 @@ int GaussNewton(const std::vector<StereoObservation>& observations,
       if (!lin.valid) continue;
       double w = 1.0;
       const double norm = std::sqrt(Chi2(lin, weights[i]));
-      if (robust && norm > config.huber_delta) w = config.huber_delta / norm;
+      if (robust && norm > options.huber_delta) w = options.huber_delta / norm;
       const Eigen::Matrix<double, 6, 3> JtW = lin.J.transpose() * weights[i];
       H.noalias() += w * JtW * lin.J;
       g.noalias() += w * JtW * lin.e;
@@ -88,7 +88,7 @@ int GaussNewton(const std::vector<StereoObservation>& observations,
   return done;
 }
 
-/// Marks observations with chi2 <= config.outlier_chi2 as inliers; returns their count.
+/// Marks observations with chi2 <= max_chi2 as inliers; returns their count.
 int Classify(const std::vector<StereoObservation>& observations,
              const std::vector<Eigen::Matrix3d>& weights, const StereoCamera& camera,
              const Pose& T_m_c, double max_chi2, std::vector<bool>* inlier) {
@@ -153,18 +153,18 @@ Eigen::Matrix3d StereoPointCovariance(const StereoCamera& camera, const Eigen::V
 
 RefineResult RefineStereoPose(const std::vector<StereoObservation>& observations,
                               const Pose& T_m_c_initial, const StereoCamera& camera,
-                              const TrackingConfig& config) {
+                              const RefineOptions& options) {
   RefineResult result;
   result.T_m_c = T_m_c_initial;
   result.inlier.assign(observations.size(), true);
   result.inliers = static_cast<int>(observations.size());
-  for (int round = 0; round < config.refine_rounds && result.inliers >= 3; ++round) {
+  for (int round = 0; round < options.rounds && result.inliers >= 3; ++round) {
     const std::vector<Eigen::Matrix3d> weights = Weights(observations, result.T_m_c, camera);
-    const bool robust = round + 1 < config.refine_rounds;
+    const bool robust = round + 1 < options.rounds;
     result.iterations +=
-        GaussNewton(observations, weights, result.inlier, camera, robust, config, &result.T_m_c);
+        GaussNewton(observations, weights, result.inlier, camera, robust, options, &result.T_m_c);
     result.inliers =
-        Classify(observations, weights, camera, result.T_m_c, config.outlier_chi2, &result.inlier);
+        Classify(observations, weights, camera, result.T_m_c, options.outlier_chi2, &result.inlier);
   }
   Summarise(observations, camera, &result);
   return result;

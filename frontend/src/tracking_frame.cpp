@@ -68,6 +68,16 @@ TrackAttempt Finish(TrackAttempt attempt, const RefineResult& refined, int min_i
   return attempt;
 }
 
+/// The refinement's schedule, from the tracking's own keys.
+RefineOptions RefineOptionsOf(const TrackingConfig& tracking) {
+  RefineOptions options;
+  options.outlier_chi2 = tracking.outlier_chi2;
+  options.huber_delta = tracking.huber_delta;
+  options.rounds = tracking.refine_rounds;
+  options.iterations = tracking.refine_iterations;
+  return options;
+}
+
 /// RANSAC PnP on the measurements and refinement of its pose; nullopt when either keeps fewer
 /// than min_pnp_inliers.
 std::optional<RefineResult> FirstPose(const std::vector<Measured>& measured,
@@ -83,8 +93,9 @@ std::optional<RefineResult> FirstPose(const std::vector<Measured>& measured,
   }
   const PnpResult pnp = SolvePnpRansac(points_kf, pixels, camera, config.tracking);
   if (!pnp.ok || static_cast<int>(pnp.inliers.size()) < min_inliers) return std::nullopt;
-  RefineResult refined = RefineStereoPose(Observations(measured, keyframe, current, camera, config),
-                                          pnp.T_c_m.Inverse(), camera, config.tracking);
+  RefineResult refined =
+      RefineStereoPose(Observations(measured, keyframe, current, camera, config),
+                       pnp.T_c_m.Inverse(), camera, RefineOptionsOf(config.tracking));
   if (refined.inliers < min_inliers) return std::nullopt;
   return refined;
 }
@@ -121,7 +132,7 @@ TrackAttempt TrackAgainstKeyframe(const FrameView& keyframe, const FrameView& cu
     measured.insert(measured.end(), more.begin(), more.end());
     attempt.tracked = static_cast<int>(measured.size());
     refined = RefineStereoPose(Observations(measured, keyframe, current, camera, config),
-                               refined->T_m_c, camera, tracking);
+                               refined->T_m_c, camera, RefineOptionsOf(tracking));
   }
   return Finish(attempt, *refined, tracking.min_inliers);
 }

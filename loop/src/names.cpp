@@ -27,25 +27,7 @@ const char* ToString(LoopStatus status) {
 }
 
 const char* ToString(Mode mode) {
-  switch (mode) {
-    case Mode::kImproved:
-      return "improved";
-    case Mode::kFaithful:
-      return "faithful";
-    case Mode::kMono:
-      return "mono";
-  }
-  return "unknown";
-}
-
-bool ParseMode(const std::string& name, Mode* out) {
-  for (Mode m : {Mode::kImproved, Mode::kFaithful, Mode::kMono}) {
-    if (name == ToString(m)) {
-      *out = m;
-      return true;
-    }
-  }
-  return false;
+  return NameOf(kModeNames, mode);
 }
 
 }  // namespace furrow::loop

@@ -153,15 +153,15 @@ PnpOutcome RansacPnp(const std::vector<PointMatch>& points, const EntryFeatures&
     all.push_back(Observation(pm, query, config));
   for (int i : best.inliers)
     selected.push_back(all[static_cast<std::size_t>(i)]);
-  frontend::TrackingConfig refine;
+  frontend::RefineOptions refine;
   refine.outlier_chi2 = config.outlier_chi2;
   refine.huber_delta = config.huber_delta;
-  refine.refine_rounds = config.refine_rounds;
-  refine.refine_iterations = config.refine_iterations;
-  frontend::TrackingConfig coarse_config = refine;
-  coarse_config.refine_rounds = 1;  // plain Gauss-Newton: the RANSAC inliers are clean enough
+  refine.rounds = config.refine_rounds;
+  refine.iterations = config.refine_iterations;
+  frontend::RefineOptions coarse_options = refine;
+  coarse_options.rounds = 1;  // plain Gauss-Newton: the RANSAC inliers are clean enough
   const frontend::RefineResult coarse =
-      frontend::RefineStereoPose(selected, best.T_q_m.Inverse(), camera, coarse_config);
+      frontend::RefineStereoPose(selected, best.T_q_m.Inverse(), camera, coarse_options);
   const frontend::RefineResult r = frontend::RefineStereoPose(all, coarse.T_m_c, camera, refine);
   for (std::size_t j = 0; j < r.inlier.size(); ++j) {
     if (r.inlier[j]) out.inliers.push_back(static_cast<int>(j));

@@ -86,24 +86,8 @@ struct Simulator::Impl {
   RenderBuffers buffers;
 };
 
-Scenario ParseScenario(const std::string& name) {
-  if (name == "field") return Scenario::kField;
-  if (name == "orchard") return Scenario::kOrchard;
-  if (name == "distinctive") return Scenario::kDistinctive;
-  throw InputError("--scenario", "",
-                   "unknown scenario '" + name + "' (expected field, orchard or distinctive)");
-}
-
 std::string ScenarioName(Scenario scenario) {
-  switch (scenario) {
-    case Scenario::kField:
-      return "field";
-    case Scenario::kOrchard:
-      return "orchard";
-    case Scenario::kDistinctive:
-      return "distinctive";
-  }
-  return "field";
+  return NameOf(kScenarioNames, scenario);
 }
 
 void Validate(const SimConfig& c) {

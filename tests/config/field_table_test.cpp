@@ -14,6 +14,7 @@ namespace furrow::config {
 namespace {
 
 enum class Mode { kFast, kSlow };
+constexpr EnumName<Mode> kModeNames[] = {{Mode::kFast, "fast"}, {Mode::kSlow, "slow"}};
 
 struct Inner {
   int n = 3;                 ///< count
@@ -40,7 +41,7 @@ std::vector<Field<Outer>> OuterFields() {
   return Concat<Outer>({
       {NumberField("x", &Outer::x, "m", Range::Positive(), "a length"),
        FlagField("on", &Outer::on, "a switch"),
-       ChoiceField("mode", &Outer::mode, {{Mode::kFast, "fast"}, {Mode::kSlow, "slow"}}, "a mode")},
+       ChoiceField("mode", &Outer::mode, kModeNames, "a mode")},
       Section("inner", &Outer::inner, InnerFields()),
   });
 }

@@ -57,7 +57,7 @@ TEST(EurocReal, PairsRectifiesAndExpressesGroundTruthForTheRectifiedCamera) {
   }
   DatasetOptions options;
   options.ground_truth = kFolder + "/V101_leftcam_groundtruth.txt";
-  options.ground_truth_frame = ParseGroundTruthFrame("cam0");  // the file is the left camera
+  options.ground_truth_frame = GroundTruthFrame::kCamera;  // the file is the left camera
   const auto dataset = OpenDataset(kFolder, options);
   ASSERT_EQ(dataset->Kind(), "euroc");
   ASSERT_EQ(dataset->Size(), 95u);

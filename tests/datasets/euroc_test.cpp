@@ -118,9 +118,9 @@ TEST(Euroc, GroundTruthByPathTakesTheFrameFromTheOptions) {
 }
 
 TEST(Euroc, ParsesGroundTruthFrameNames) {
-  EXPECT_EQ(ParseGroundTruthFrame("body"), GroundTruthFrame::kBody);
-  EXPECT_EQ(ParseGroundTruthFrame("cam0"), GroundTruthFrame::kCamera);
-  EXPECT_TRUE(Contains(InputErrorOf([] { ParseGroundTruthFrame("imu"); }), {"--gt-frame", "imu"}));
+  EXPECT_EQ(EnumFromName(kGroundTruthFrameNames, "body"), GroundTruthFrame::kBody);
+  EXPECT_EQ(EnumFromName(kGroundTruthFrameNames, "cam0"), GroundTruthFrame::kCamera);
+  EXPECT_FALSE(EnumFromName(kGroundTruthFrameNames, "imu").has_value());
 }
 
 TEST(Euroc, RejectsZeroAndVerticalBaselines) {

@@ -167,8 +167,9 @@ TEST(TrajectoryIo, RejectsEmptyMissingAndUnknownFiles) {
   WriteText(dir / "five.txt", "1 2 3 4 5\n");
   EXPECT_TRUE(Contains(InputErrorOf([&] { DetectTrajectoryFormat(dir / "five.txt"); }),
                        {"line 1", "5 fields"}));
-  EXPECT_TRUE(Contains(InputErrorOf([] { ParseTrajectoryFormat("g2o"); }), {"--format", "g2o"}));
-  EXPECT_EQ(ParseTrajectoryFormat(FormatName(TrajectoryFormat::kEuroc)), TrajectoryFormat::kEuroc);
+  EXPECT_FALSE(EnumFromName(kTrajectoryFormatNames, "g2o").has_value());
+  EXPECT_EQ(EnumFromName(kTrajectoryFormatNames, FormatName(TrajectoryFormat::kEuroc)),
+            TrajectoryFormat::kEuroc);
 }
 
 TEST(TrajectoryIo, WritingLeavesNoTemporaryFile) {

@@ -125,11 +125,11 @@ TEST(ApplyAlignment, ScalesTranslationThenRotates) {
 
 TEST(AlignmentMode, NamesRoundTrip) {
   for (const char* name : {"none", "se3", "sim3", "origin", "posyaw"}) {
-    const auto mode = ParseAlignmentMode(name);
+    const auto mode = EnumFromName(kAlignmentModeNames, name);
     ASSERT_TRUE(mode.has_value());
     EXPECT_EQ(AlignmentModeName(*mode), name);
   }
-  EXPECT_FALSE(ParseAlignmentMode("SE3").has_value());
+  EXPECT_FALSE(EnumFromName(kAlignmentModeNames, "SE3").has_value());
 }
 
 }  // namespace

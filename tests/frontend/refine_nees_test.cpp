@@ -19,13 +19,13 @@ using testing::Scene;
 using testing::TestCamera;
 
 /// Mean NEES over seeded trials of refinement from the true pose.
-double MeanNees(int trials, double sigma_kf, std::uint64_t seed, const TrackingConfig& config) {
+double MeanNees(int trials, double sigma_kf, std::uint64_t seed, const RefineOptions& options) {
   std::mt19937_64 rng(seed);
   double sum = 0.0;
   for (int trial = 0; trial < trials; ++trial) {
     const Scene scene = MakeScene(100, 15.0, rng);
     const RefineResult r =
-        RefineStereoPose(Observe(scene, 0.5, sigma_kf, rng), scene.T_m_c, TestCamera(), config);
+        RefineStereoPose(Observe(scene, 0.5, sigma_kf, rng), scene.T_m_c, TestCamera(), options);
     const Vector6d delta = TangentError(r.T_m_c, scene.T_m_c);
     sum += delta.dot(r.information * delta);
   }
@@ -34,10 +34,10 @@ double MeanNees(int trials, double sigma_kf, std::uint64_t seed, const TrackingC
 
 // Outlier classification at the 99.9 % chi-square point: the default 95 % cut keeps the
 // inliers that agree with the estimate's own error, which raises the NEES by about 10 %.
-TrackingConfig LooseCut() {
-  TrackingConfig config;
-  config.outlier_chi2 = 16.27;
-  return config;
+RefineOptions LooseCut() {
+  RefineOptions options;
+  options.outlier_chi2 = 16.27;
+  return options;
 }
 
 TEST(RefineStereoPose, NeesAveragesSixWithExactPoints) {
@@ -55,7 +55,7 @@ TEST(RefineStereoPose, NeesAveragesSixWithTriangulatedPoints) {
 }
 
 TEST(RefineStereoPose, NeesStaysNearSixWithTheDefaultOutlierCut) {
-  const double nees = MeanNees(1000, 0.5, 7, TrackingConfig{});
+  const double nees = MeanNees(1000, 0.5, 7, RefineOptions{});
   std::cout << "[ refine ] mean NEES, default config: " << nees << "\n";
   EXPECT_GT(nees, 5.0);
   EXPECT_LT(nees, 7.5);

@@ -205,10 +205,8 @@ TEST(Detector, FaithfulAndMonoModesFindTheRevisitToo) {
 TEST(Names, StatusesAndModes) {
   EXPECT_STREQ(ToString(LoopStatus::kLoopDetected), "LOOP_DETECTED");
   EXPECT_STREQ(ToString(LoopStatus::kNoGeometricalConsistency), "NO_GEOMETRICAL_CONSISTENCY");
-  Mode m = Mode::kImproved;
-  EXPECT_TRUE(ParseMode("faithful", &m));
-  EXPECT_EQ(m, Mode::kFaithful);
-  EXPECT_FALSE(ParseMode("Faithful", &m));
+  EXPECT_EQ(EnumFromName(kModeNames, "faithful"), Mode::kFaithful);
+  EXPECT_FALSE(EnumFromName(kModeNames, "Faithful").has_value());
   EXPECT_STREQ(ToString(Mode::kMono), "mono");
 }
 

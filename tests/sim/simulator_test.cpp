@@ -53,9 +53,10 @@ TEST(SimConfig, RejectsOutOfRangeValues) {
 
 TEST(SimConfig, ParsesScenarioNames) {
   for (Scenario s : {Scenario::kField, Scenario::kOrchard, Scenario::kDistinctive}) {
-    EXPECT_EQ(ParseScenario(ScenarioName(s)), s);
+    EXPECT_EQ(EnumFromName(kScenarioNames, ScenarioName(s)), s);
   }
-  EXPECT_THROW(ParseScenario("vineyard"), InputError);
+  EXPECT_EQ(ScenarioName(Scenario::kOrchard), "orchard");
+  EXPECT_FALSE(EnumFromName(kScenarioNames, "vineyard").has_value());
 }
 
 TEST(Simulator, FieldSafeCameraScaledAndTenHertz) {

@@ -53,17 +53,16 @@ TEST(Normalize, L1AndL2) {
 
 TEST(Names, RoundTrip) {
   for (int i = 0; i < 4; ++i) {
-    Weighting w = Weighting::kTf;
-    ASSERT_TRUE(ParseWeighting(ToString(static_cast<Weighting>(i)), &w));
-    EXPECT_EQ(static_cast<int>(w), i);
+    const auto w = EnumFromName(kWeightingNames, ToString(static_cast<Weighting>(i)));
+    ASSERT_TRUE(w.has_value());
+    EXPECT_EQ(static_cast<int>(*w), i);
   }
   for (int i = 0; i < 6; ++i) {
-    Scoring s = Scoring::kL2;
-    ASSERT_TRUE(ParseScoring(ToString(static_cast<Scoring>(i)), &s));
-    EXPECT_EQ(static_cast<int>(s), i);
+    const auto s = EnumFromName(kScoringNames, ToString(static_cast<Scoring>(i)));
+    ASSERT_TRUE(s.has_value());
+    EXPECT_EQ(static_cast<int>(*s), i);
   }
-  Scoring s;
-  EXPECT_FALSE(ParseScoring("l3", &s));
+  EXPECT_FALSE(EnumFromName(kScoringNames, "l3").has_value());
   EXPECT_EQ(ToString(Weighting::kTfIdf), "tf-idf");
   EXPECT_EQ(ToString(Scoring::kChiSquare), "chi-square");
 }

@@ -95,36 +95,11 @@ void Normalize(BowVector& v, Norm norm) {
   }
 }
 
-namespace {
-const char* const kWeightingNames[] = {"tf-idf", "tf", "idf", "binary"};
-const char* const kScoringNames[] = {"l1", "l2", "chi-square", "kl", "bhattacharyya", "dot"};
-}  // namespace
-
 std::string ToString(Weighting w) {
-  return kWeightingNames[static_cast<int>(w)];
+  return NameOf(kWeightingNames, w);
 }
 std::string ToString(Scoring s) {
-  return kScoringNames[static_cast<int>(s)];
-}
-
-bool ParseWeighting(const std::string& name, Weighting* out) {
-  for (int i = 0; i < 4; ++i) {
-    if (name == kWeightingNames[i]) {
-      *out = static_cast<Weighting>(i);
-      return true;
-    }
-  }
-  return false;
-}
-
-bool ParseScoring(const std::string& name, Scoring* out) {
-  for (int i = 0; i < 6; ++i) {
-    if (name == kScoringNames[i]) {
-      *out = static_cast<Scoring>(i);
-      return true;
-    }
-  }
-  return false;
+  return NameOf(kScoringNames, s);
 }
 
 }  // namespace furrow::vocab

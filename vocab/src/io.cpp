@@ -73,18 +73,6 @@ VocabFormat FormatFromPath(const std::string& path) {
                    "text) or .yml/.yml.gz/.xml (DBoW2); say which with --from or --format");
 }
 
-bool ParseFormat(const std::string& name, VocabFormat* out) {
-  if (name == "text")
-    *out = VocabFormat::kText;
-  else if (name == "yaml")
-    *out = VocabFormat::kYaml;
-  else if (name == "binary")
-    *out = VocabFormat::kBinary;
-  else
-    return false;
-  return true;
-}
-
 Vocabulary ReadVocabulary(const std::string& path) {
   return ReadVocabulary(path, FormatFromPath(path));
 }

@@ -18,7 +18,8 @@ struct InfoArgs {
 };
 
 struct TrajectoryArgs {
-  std::string bag, topic, out, format = "tum";
+  std::string bag, topic, out;
+  std::string format = datasets::FormatName(datasets::TrajectoryFormat::kTum);
   int gnss_min_status = 0;
 };
 
@@ -31,7 +32,8 @@ int RunInfo(const InfoArgs& args) {
 }
 
 int RunTrajectory(const TrajectoryArgs& args) {
-  const datasets::TrajectoryFormat format = datasets::ParseTrajectoryFormat(args.format);
+  const datasets::TrajectoryFormat format =
+      ParseName("--format", "trajectory format", datasets::kTrajectoryFormatNames, args.format);
   if (args.gnss_min_status < -1 || args.gnss_min_status > 2) {
     throw InputError("--gnss-min-status", "", "must be -1, 0, 1 or 2");
   }
@@ -71,7 +73,8 @@ Runner AddBagCommand(CLI::App& app) {
   t->add_option("bag", trajectory->bag, "The bag")->required();
   t->add_option("--topic", trajectory->topic, "The pose topic")->required();
   t->add_option("-o,--output", trajectory->out, "Trajectory file to write")->required();
-  t->add_option("--format", trajectory->format, "tum, kitti or euroc")->capture_default_str();
+  t->add_option("--format", trajectory->format, Alternatives(datasets::kTrajectoryFormatNames))
+      ->capture_default_str();
   t->add_option("--gnss-min-status", trajectory->gnss_min_status,
                 "NavSatFix: leave out fixes below this status (-1 none, 0 fix, 1 SBAS, 2 GBAS)")
       ->capture_default_str();

@@ -4,9 +4,13 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/datasets/dataset.hpp"
 
 namespace furrow::apps::cli {
@@ -39,5 +43,24 @@ void RequireBagForTopics(const std::string& path, const datasets::BagTopics& top
 /// --vocab, else $FURROW_VOCAB, else the shipped vocab/furrow_default.fvoc of the source tree.
 /// Throws InputError naming the path when the file does not exist.
 std::string ResolveVocabulary(const std::string& option);
+
+/// "a", "a or b", "a, b or c": the allowed names of an option, for help and errors.
+std::string Alternatives(const std::vector<std::string>& names);
+/// Throws InputError(option): "unknown <what> '<text>' (expected <Alternatives(names)>)".
+[[noreturn]] void ThrowUnknownName(const std::string& option, const std::string& what,
+                                   const std::string& text, const std::vector<std::string>& names);
+/// The value of an enum-valued option, looked up in the enum's name table (enum_names.hpp);
+/// an unknown name is bad input: ThrowUnknownName(option, what, text, the table's names).
+template <typename E, std::size_t N>
+E ParseName(const std::string& option, const std::string& what, const EnumName<E> (&table)[N],
+            const std::string& text) {
+  if (const std::optional<E> value = EnumFromName(table, text)) return *value;
+  ThrowUnknownName(option, what, text, NameList(table));
+}
+/// Alternatives() of an enum's names, for an option's help text.
+template <typename E, std::size_t N>
+std::string Alternatives(const EnumName<E> (&table)[N]) {
+  return Alternatives(NameList(table));
+}
 
 }  // namespace furrow::apps::cli

@@ -54,4 +54,18 @@ std::string ResolveVocabulary(const std::string& option) {
   return path;
 }
 
+std::string Alternatives(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  }
+  return out;
+}
+
+void ThrowUnknownName(const std::string& option, const std::string& what, const std::string& text,
+                      const std::vector<std::string>& names) {
+  throw InputError(option, "",
+                   "unknown " + what + " '" + text + "' (expected " + Alternatives(names) + ")");
+}
+
 }  // namespace furrow::apps::cli

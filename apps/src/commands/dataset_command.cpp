@@ -15,7 +15,8 @@ namespace {
 struct DatasetArgs {
   std::string path;
   std::string ground_truth;
-  std::string ground_truth_frame = "body";
+  std::string ground_truth_frame =
+      NameOf(datasets::kGroundTruthFrameNames, datasets::DatasetOptions{}.ground_truth_frame);
   std::string calibration;
   datasets::BagTopics bag;
   bool check = false;
@@ -44,7 +45,8 @@ int RunInfo(const DatasetArgs& args) {
   datasets::DatasetOptions options;
   options.ground_truth = args.ground_truth;
   options.calibration = args.calibration;
-  options.ground_truth_frame = datasets::ParseGroundTruthFrame(args.ground_truth_frame);
+  options.ground_truth_frame = ParseName("--gt-frame", "ground-truth frame",
+                                         datasets::kGroundTruthFrameNames, args.ground_truth_frame);
   options.bag = args.bag;
   RequireBagForTopics(args.path, args.bag);
   if (!args.bag.ground_truth.empty() && !args.ground_truth.empty()) {

@@ -30,7 +30,7 @@ struct EvalArgs {
   std::string associate = "auto";
   double max_dt_s = 0.02;
   double offset_s = 0.0;
-  std::string align = "se3";
+  std::string align = eval::AlignmentModeName(eval::EvalConfig{}.alignment);
   std::string plane = "auto";
   double rpe_delta = 1.0;
   std::string rpe_unit = "frames";
@@ -47,11 +47,17 @@ struct Input {
   Trajectory trajectory;
 };
 
+/// --format, or std::nullopt to detect each file's.
+std::optional<datasets::TrajectoryFormat> ForcedFormat(const EvalArgs& args) {
+  if (args.format.empty()) return std::nullopt;
+  return ParseName("--format", "trajectory format", datasets::kTrajectoryFormatNames, args.format);
+}
+
 Input ReadInput(const std::string& path, const EvalArgs& args, const std::string& times) {
   Input input;
   input.path = path;
-  input.format = args.format.empty() ? datasets::DetectTrajectoryFormat(path)
-                                     : datasets::ParseTrajectoryFormat(args.format);
+  const std::optional<datasets::TrajectoryFormat> forced = ForcedFormat(args);
+  input.format = forced ? *forced : datasets::DetectTrajectoryFormat(path);
   const bool kitti = input.format == datasets::TrajectoryFormat::kKitti;
   input.stamped = !kitti || !times.empty();
   input.trajectory = datasets::ReadTrajectory(path, input.format, kitti ? times : "");
@@ -84,7 +90,7 @@ eval::EvalConfig MakeConfig(const EvalArgs& args, const Input& ref, const Input&
   config.association = by_index ? eval::AssociationMode::kIndex : eval::AssociationMode::kTime;
   config.time.max_dt_s = args.max_dt_s;
   config.time.offset_s = args.offset_s;
-  config.alignment = *eval::ParseAlignmentMode(args.align);
+  config.alignment = ParseName("--align", "alignment", eval::kAlignmentModeNames, args.align);
   const std::array<int, 2> axes = PlaneAxes(args.plane, ref.trajectory);
   config.up = Eigen::Vector3d::Zero();
   config.up[3 - axes[0] - axes[1]] = 1.0;  // posyaw turns about the plot plane's normal
@@ -225,6 +231,9 @@ void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>
 }
 
 void CheckArgs(const EvalArgs& args) {
+  // The names of --format and --align, before any file is read (each use parses them again).
+  ForcedFormat(args);
+  ParseName("--align", "alignment", eval::kAlignmentModeNames, args.align);
   if (args.rpe_unit == "frames" && args.rpe_delta != std::round(args.rpe_delta)) {
     throw InputError("--rpe-delta", "", "must be a whole number of frames with --rpe-unit frames");
   }
@@ -274,8 +283,9 @@ Runner AddEvalCommand(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   sub->add_option("REF", args->ref, "Reference (ground-truth) trajectory")->required();
   sub->add_option("EST", args->estimates, "One or more estimated trajectories")->required();
-  sub->add_option("--format", args->format, "Force the format of every file (default: detect)")
-      ->check(CLI::IsMember({"tum", "kitti", "euroc"}));
+  sub->add_option("--format", args->format,
+                  "Force the format of every file, " +
+                      Alternatives(datasets::kTrajectoryFormatNames) + " (default: detect)");
   sub->add_option("--ref-times", args->ref_times, "Stamps (times.txt) for a KITTI reference");
   sub->add_option("--est-times", args->est_times, "Stamps (times.txt) for KITTI estimates");
   sub->add_option("--associate", args->associate,
@@ -290,7 +300,6 @@ Runner AddEvalCommand(CLI::App& app) {
   sub->add_option("--align", args->align,
                   "Alignment: none, se3 (Umeyama), sim3 (with scale), origin (first pose), "
                   "posyaw (translation + yaw about the --plane normal)")
-      ->check(CLI::IsMember({"none", "se3", "sim3", "origin", "posyaw"}))
       ->capture_default_str();
   sub->add_option("--rpe-delta", args->rpe_delta, "RPE pair spacing, in --rpe-unit")
       ->check(CLI::PositiveNumber)

@@ -53,9 +53,7 @@ double Since(Clock::time_point start) {
 config::FurrowConfig LoadSettings(const CommonArgs& args) {
   config::FurrowConfig c =
       args.config.empty() ? config::FurrowConfig{} : config::LoadConfig(args.config);
-  if (!args.mode.empty() && !loop::ParseMode(args.mode, &c.loop.mode)) {
-    throw InputError("--mode", "", "unknown mode '" + args.mode + "' (improved, faithful or mono)");
-  }
+  if (!args.mode.empty()) c.loop.mode = ParseName("--mode", "mode", loop::kModeNames, args.mode);
   return c;
 }
 
@@ -244,8 +242,9 @@ int RunVerify(const VerifyArgs& args) {
 void AddCommon(CLI::App* sub, CommonArgs* args) {
   sub->add_option("--gt", args->gt, "Ground truth (TUM, KITTI or EuRoC csv; default: the log's)");
   sub->add_option("--config", args->config, "furrow config file (YAML; default: built-in)");
-  sub->add_option("--mode", args->mode,
-                  "Loop detector mode: improved | faithful | mono (default: the config's)");
+  sub->add_option(
+      "--mode", args->mode,
+      "Loop detector mode: " + Alternatives(loop::kModeNames) + " (default: the config's)");
   AddBagTopicOptions(sub, &args->bag);
   sub->add_flag("--json", args->json, "Print one JSON object instead of the summary");
 }

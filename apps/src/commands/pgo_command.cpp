@@ -18,23 +18,30 @@ namespace {
 
 struct PgoArgs {
   std::string input, output;
-  std::string init = "chordal";
-  std::string robust = "none";
+  std::string init = NameOf(backend::kInitModeNames, backend::BackendConfig{}.init);
+  std::string robust = NameOf(backend::kLossKindNames, backend::LossKind::kNone);
   bool json = false;
   double loop_chi2 = 0.0;  // 0: the config's default for the graph's dimension
   backend::BackendConfig config;
 };
 
 // --robust: none = plain least squares (the convention of the benchmark costs), gnc = per-loop
-// rejection, huber/cauchy = a robust loss on the loop edges.
+// rejection, huber/cauchy = a robust loss on the loop edges. Its names: the backend's losses and
+// pgo's own kGnc.
+constexpr const char* kGnc = "gnc";
+
 backend::BackendConfig Config(const PgoArgs& args) {
   backend::BackendConfig config = args.config;
-  config.init = args.init == "file" ? backend::InitMode::kAsGiven : backend::InitMode::kChordal;
-  config.reject_loops = args.robust == "gnc";
+  config.init = ParseName("--init", "initial estimate", backend::kInitModeNames, args.init);
+  config.reject_loops = args.robust == kGnc;
   if (args.loop_chi2 > 0.0) config.loop_chi2_3d = config.loop_chi2_2d = args.loop_chi2;
-  config.loop_loss = args.robust == "huber"    ? backend::LossKind::kHuber
-                     : args.robust == "cauchy" ? backend::LossKind::kCauchy
-                                               : backend::LossKind::kNone;
+  const std::optional<backend::LossKind> loss = EnumFromName(backend::kLossKindNames, args.robust);
+  if (!loss && !config.reject_loops) {
+    std::vector<std::string> names = NameList(backend::kLossKindNames);
+    names.insert(names.begin() + 1, kGnc);
+    ThrowUnknownName("--robust", "robust mode", args.robust, names);
+  }
+  config.loop_loss = loss.value_or(backend::LossKind::kNone);
   return config;
 }
 
@@ -113,8 +120,9 @@ void PrintText(const PgoArgs& args, const PoseGraph& graph, const backend::Summa
 }
 
 int Run(const PgoArgs& args) {
+  const backend::BackendConfig config = Config(args);
   PoseGraph graph = backend::ReadG2o(args.input);
-  const backend::Summary summary = backend::Optimize(graph, Config(args));
+  const backend::Summary summary = backend::Optimize(graph, config);
   backend::WriteG2o(args.output, graph);
   if (args.json) {
     std::cout << Json(args, graph, summary) << "\n";
@@ -133,14 +141,14 @@ Runner AddPgoCommand(CLI::App& app) {
   sub->add_option("input", args->input, "g2o file (VERTEX_SE3:QUAT/EDGE_SE3:QUAT or SE2, FIX)")
       ->required();
   sub->add_option("-o,--output", args->output, "optimised graph, written as g2o")->required();
-  sub->add_option("--init", args->init, "initial estimate: chordal relaxation, or the file's poses")
-      ->check(CLI::IsMember({"chordal", "file"}))
+  sub->add_option("--init", args->init,
+                  "initial estimate, " + Alternatives(backend::kInitModeNames) +
+                      ": chordal relaxation, or the file's poses")
       ->capture_default_str();
   sub->add_option("--robust", args->robust,
                   "loop edges (|b - a| != 1): none = plain least squares (benchmark costs); "
                   "gnc = reject outlier loops one by one (GNC, truncated least squares); "
                   "huber, cauchy = robust loss on loops")
-      ->check(CLI::IsMember({"none", "gnc", "huber", "cauchy"}))
       ->capture_default_str();
   sub->add_option("--robust-scale", args->config.loop_loss_scale,
                   "huber/cauchy scale, whitened residual units (sigmas)")

@@ -38,7 +38,10 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 struct RunArgs {
-  std::string log, out, config, vocab, gt, gt_frame = "body", calib, align = "se3";
+  std::string log, out, config, vocab, gt, calib;
+  std::string gt_frame =
+      NameOf(datasets::kGroundTruthFrameNames, datasets::DatasetOptions{}.ground_truth_frame);
+  std::string align = eval::AlignmentModeName(eval::EvalConfig{}.alignment);
   datasets::BagTopics bag;  ///< --left, --right, --left-info, --right-info, --gt-topic
   bool no_loops = false, strict = false;
   std::optional<double> max_ate, max_drift_pct;
@@ -94,12 +97,7 @@ Prepared Prepare(const RunArgs& args) {
   Prepared p;
   p.config = args.config.empty() ? config::FurrowConfig{} : config::LoadConfig(args.config);
   if (args.no_loops) p.config.pipeline.loops = false;
-  const std::optional<eval::AlignmentMode> align = eval::ParseAlignmentMode(args.align);
-  if (!align) {
-    throw InputError("--align", "",
-                     "unknown alignment '" + args.align + "' (none, se3, sim3, origin, posyaw)");
-  }
-  p.eval.alignment = *align;
+  p.eval.alignment = ParseName("--align", "alignment", eval::kAlignmentModeNames, args.align);
   if (args.max_ate && !(*args.max_ate > 0.0)) {
     throw InputError("--max-ate", "", "must be positive, metres");
   }
@@ -120,7 +118,8 @@ Prepared Prepare(const RunArgs& args) {
   datasets::DatasetOptions options;
   options.config = p.config.dataset;
   options.ground_truth = args.gt;
-  options.ground_truth_frame = datasets::ParseGroundTruthFrame(args.gt_frame);
+  options.ground_truth_frame = ParseName("--gt-frame", "ground-truth frame",
+                                         datasets::kGroundTruthFrameNames, args.gt_frame);
   options.calibration = args.calib;
   options.bag = args.bag;
   RequireBagForTopics(args.log, args.bag);
@@ -465,7 +464,8 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
   sub->add_option("--calib", args->calib,
                   "Camera file replacing the log's own calibration (also a ROS stereo YAML)");
   AddBagTopicOptions(sub, &args->bag);
-  sub->add_option("--align", args->align, "Alignment for ATE: none, se3, sim3, origin, posyaw")
+  sub->add_option("--align", args->align,
+                  "Alignment for ATE: " + Alternatives(eval::kAlignmentModeNames))
       ->capture_default_str();
   sub->add_flag("--no-loops", args->no_loops, "Odometry only: no loop detection");
   sub->add_flag("--strict", args->strict,

@@ -23,7 +23,7 @@ using Clock = std::chrono::steady_clock;
 
 struct SimulateArgs {
   std::string out;
-  std::string scenario = "field";
+  std::string scenario = sim::ScenarioName(sim::SimConfig{}.scenario);
   sim::SimConfig config;
   bool force = false;
 };
@@ -43,7 +43,7 @@ std::string OptionOf(const std::string& key) {
 
 sim::SimConfig CheckedConfig(const SimulateArgs& args) {
   sim::SimConfig c = args.config;
-  c.scenario = sim::ParseScenario(args.scenario);
+  c.scenario = ParseName("--scenario", "scenario", sim::kScenarioNames, args.scenario);
   try {
     sim::Validate(c);
   } catch (const InputError& e) {
@@ -100,7 +100,7 @@ Runner AddSimulateCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "simulate", "Render a synthetic stereo field with exact ground truth, as a furrow log");
   sub->add_option("-o,--output", args->out, "Output folder (created)")->required();
-  sub->add_option("--scenario", args->scenario, "field | orchard | distinctive")
+  sub->add_option("--scenario", args->scenario, Alternatives(sim::kScenarioNames))
       ->capture_default_str();
   sub->add_option("--seed", args->config.seed, "Seed of the world, path and sensor noise")
       ->capture_default_str();

@@ -198,22 +198,20 @@ struct TrainArgs {
   std::vector<std::string> inputs;
   std::string output;
   vocab::TrainingOptions training;
-  std::string weighting = "tf-idf", scoring = "l1", seeding = "kmeans++";
+  std::string weighting = vocab::ToString(training.weighting);
+  std::string scoring = vocab::ToString(training.scoring);
+  std::string seeding = NameOf(vocab::kSeedingNames, training.seeding);
   std::size_t max_images = 500;
   int max_features = 2000;
   std::string extractor = "furrow";
   std::uint64_t seed = 1;
 };
 
-const std::vector<std::string> kWeightings = {"tf-idf", "tf", "idf", "binary"};
-const std::vector<std::string> kScorings = {"l1", "l2", "chi-square", "kl", "bhattacharyya", "dot"};
-const std::vector<std::string> kFormats = {"text", "yaml", "binary"};
 
 int RunTrain(TrainArgs a) {
-  vocab::ParseWeighting(a.weighting, &a.training.weighting);  // names checked by CLI11
-  vocab::ParseScoring(a.scoring, &a.training.scoring);
-  a.training.seeding =
-      a.seeding == "dbow2" ? vocab::Seeding::kDbow2 : vocab::Seeding::kKMeansPlusPlus;
+  a.training.weighting = ParseName("--weighting", "weighting", vocab::kWeightingNames, a.weighting);
+  a.training.scoring = ParseName("--scoring", "scoring", vocab::kScoringNames, a.scoring);
+  a.training.seeding = ParseName("--seeding", "seeding", vocab::kSeedingNames, a.seeding);
   const vocab::VocabFormat format = vocab::FormatFromPath(a.output);
   const int threads = a.training.threads > 0
                           ? a.training.threads
@@ -249,15 +247,16 @@ struct ConvertArgs {
   std::string input, output, from, to;
 };
 
-vocab::VocabFormat FormatOf(const std::string& path, const std::string& name) {
-  vocab::VocabFormat f = vocab::VocabFormat::kBinary;
+/// The format named by `option` (--from, --format), else the one of the path's extension.
+vocab::VocabFormat FormatOf(const std::string& path, const std::string& option,
+                            const std::string& name) {
   if (name.empty()) return vocab::FormatFromPath(path);
-  vocab::ParseFormat(name, &f);  // checked by CLI11
-  return f;
+  return ParseName(option, "vocabulary format", vocab::kVocabFormatNames, name);
 }
 
 int RunConvert(const ConvertArgs& a) {
-  const vocab::VocabFormat from = FormatOf(a.input, a.from), to = FormatOf(a.output, a.to);
+  const vocab::VocabFormat from = FormatOf(a.input, "--from", a.from);
+  const vocab::VocabFormat to = FormatOf(a.output, "--format", a.to);
   const auto t0 = Clock::now();
   const vocab::Vocabulary voc = vocab::ReadVocabulary(a.input, from);
   const double read_s = Seconds(t0);
@@ -311,7 +310,8 @@ void PrintUsage(const vocab::Vocabulary& voc, const InfoArgs& a) {
 }
 
 int RunInfo(const InfoArgs& a) {
-  const vocab::Vocabulary voc = vocab::ReadVocabulary(a.vocabulary, FormatOf(a.vocabulary, a.from));
+  const vocab::Vocabulary voc =
+      vocab::ReadVocabulary(a.vocabulary, FormatOf(a.vocabulary, "--from", a.from));
   std::printf("file         %s (%.1f MB)\n", a.vocabulary.c_str(),
               static_cast<double>(fs::file_size(a.vocabulary)) / 1e6);
   PrintStructure(voc);
@@ -333,11 +333,10 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
   t->add_option("-L", train->training.L, "Depth (levels below the root)")
       ->check(CLI::Range(1, 10))
       ->capture_default_str();
-  t->add_option("--weighting", train->weighting, "Word weights")
-      ->check(CLI::IsMember(kWeightings))
+  t->add_option("--weighting", train->weighting,
+                "Word weights: " + Alternatives(vocab::kWeightingNames))
       ->capture_default_str();
-  t->add_option("--scoring", train->scoring, "Scoring")
-      ->check(CLI::IsMember(kScorings))
+  t->add_option("--scoring", train->scoring, "Scoring: " + Alternatives(vocab::kScoringNames))
       ->capture_default_str();
   t->add_option("--max-images", train->max_images, "Images used, spread evenly over the inputs")
       ->capture_default_str();
@@ -354,7 +353,6 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
                 "Worker threads (0: all cores); never changes the result")
       ->capture_default_str();
   t->add_option("--seeding", train->seeding, "k-means seeding: kmeans++ (D^2) or dbow2 (D)")
-      ->check(CLI::IsMember({"kmeans++", "dbow2"}))
       ->capture_default_str();
   t->callback([which] { *which = "train"; });
 }
@@ -366,10 +364,12 @@ void AddConvert(CLI::App* sub, const std::shared_ptr<ConvertArgs>& convert,
   c->add_option("INPUT", convert->input, "Vocabulary to read (.txt, .yml, .yml.gz, .fvoc)")
       ->required();
   c->add_option("OUTPUT", convert->output, "Vocabulary to write")->required();
-  c->add_option("--from", convert->from, "Input format; default: by extension")
-      ->check(CLI::IsMember(kFormats));
-  c->add_option("--format", convert->to, "Output format; default: by extension")
-      ->check(CLI::IsMember(kFormats));
+  c->add_option(
+      "--from", convert->from,
+      "Input format, " + Alternatives(vocab::kVocabFormatNames) + "; default: by extension");
+  c->add_option(
+      "--format", convert->to,
+      "Output format, " + Alternatives(vocab::kVocabFormatNames) + "; default: by extension");
   c->callback([which] { *which = "convert"; });
 }
 
@@ -378,8 +378,9 @@ void AddInfo(CLI::App* sub, const std::shared_ptr<InfoArgs>& info,
   CLI::App* i =
       sub->add_subcommand("info", "Show a vocabulary; with --log, how a log's features use it");
   i->add_option("VOCABULARY", info->vocabulary, "Vocabulary file")->required();
-  i->add_option("--from", info->from, "Its format; default: by extension")
-      ->check(CLI::IsMember(kFormats));
+  i->add_option(
+      "--from", info->from,
+      "Its format, " + Alternatives(vocab::kVocabFormatNames) + "; default: by extension");
   i->add_option("--log", info->log, "A log or image folder to compute word-usage statistics on");
   i->add_option("--max-images", info->max_images, "Images of --log used")->capture_default_str();
   i->add_option("--max-features", info->max_features, "ORB features per image")

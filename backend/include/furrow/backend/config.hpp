@@ -1,6 +1,13 @@
 // Settings of the pose-graph backend (furrow::backend::Optimize and PoseGraphOptimizer).
 // Every field has its default here; config/ fills this struct from YAML, apps from the CLI.
+// Its YAML keys (key, unit, range, one-line doc) are declared once, by BackendFields(), defined
+// in backend/src/config_fields.cpp.
 #pragma once
+
+#include <vector>
+
+#include "furrow/core/config_fields.hpp"
+#include "furrow/core/enum_names.hpp"
 
 namespace furrow::backend {
 
@@ -8,8 +15,14 @@ enum class InitMode {
   kChordal,  ///< chordal relaxation: rotations, then translations, by linear least squares
   kAsGiven,  ///< start from the graph's poses (the file's, or the last solution)
 };
+/// Names in config files and on the command line (`furrow pgo --init`).
+inline constexpr EnumName<InitMode> kInitModeNames[] = {{InitMode::kChordal, "chordal"},
+                                                        {InitMode::kAsGiven, "file"}};
 
 enum class LossKind { kNone, kHuber, kCauchy };
+/// Names in config files and on the command line (`furrow pgo --robust`).
+inline constexpr EnumName<LossKind> kLossKindNames[] = {
+    {LossKind::kNone, "none"}, {LossKind::kHuber, "huber"}, {LossKind::kCauchy, "cauchy"}};
 
 struct BackendConfig {
   InitMode init = InitMode::kChordal;    ///< initial estimate before Levenberg-Marquardt
@@ -36,5 +49,7 @@ struct BackendConfig {
                                        ///< relative to the largest eigenvalue
   int num_threads = 1;                 ///< Ceres threads (Jacobian evaluation)
 };
+/// Keys of section backend.
+std::vector<Field<BackendConfig>> BackendFields();
 
 }  // namespace furrow::backend

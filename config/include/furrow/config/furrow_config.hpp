@@ -1,5 +1,5 @@
-// FurrowConfig: every module's config struct, one YAML section each. Later modules add their
-// section here and their table in config/src/tables.cpp.
+// FurrowConfig: every module's config struct, one YAML section each. A module adds its section
+// here, declares its fields beside its struct, and lists its Section in config/src/tables.cpp.
 #pragma once
 
 #include "furrow/backend/config.hpp"

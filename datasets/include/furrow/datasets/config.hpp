@@ -1,6 +1,12 @@
 // Config of the dataset readers (YAML section `dataset`): stamp tolerances, rectification, ground
-// truth interpolation. Plain data with inline defaults; config/ fills it from YAML.
+// truth interpolation. Plain data with inline defaults; config/ fills it from YAML. Its YAML keys
+// (key, unit, range, one-line doc) are declared once, by DatasetFields(), defined in
+// datasets/src/config_fields.cpp.
 #pragma once
+
+#include <vector>
+
+#include "furrow/core/config_fields.hpp"
 
 namespace furrow::datasets {
 
@@ -15,5 +21,7 @@ struct DatasetConfig {
   /// Bags: NavSatFix fixes with a lower status are left out (-1 no fix, 0 fix, 1 SBAS, 2 GBAS).
   int gnss_min_status = 0;
 };
+/// Keys of section dataset.
+std::vector<Field<DatasetConfig>> DatasetFields();
 
 }  // namespace furrow::datasets

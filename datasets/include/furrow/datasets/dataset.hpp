@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/core/frame.hpp"
 #include "furrow/core/stereo_camera.hpp"
 #include "furrow/datasets/config.hpp"
@@ -30,8 +31,9 @@ enum class GroundTruthFrame {
   kCamera  ///< the raw (unrectified) left camera cam0, e.g. V101_leftcam_groundtruth.txt
 };
 
-/// Parses "body" or "cam0" (the --gt-frame option). Throws InputError (file = "--gt-frame").
-GroundTruthFrame ParseGroundTruthFrame(const std::string& name);
+/// The frames' names on the command line (--gt-frame).
+inline constexpr EnumName<GroundTruthFrame> kGroundTruthFrameNames[] = {
+    {GroundTruthFrame::kBody, "body"}, {GroundTruthFrame::kCamera, "cam0"}};
 
 /// Which topics of a ROS1 bag (rosbag.hpp) hold what.
 struct BagTopics {

@@ -9,15 +9,18 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/core/frame.hpp"
 
 namespace furrow::datasets {
 
 enum class TrajectoryFormat { kTum, kKitti, kEuroc };
-
-/// Parses "tum", "kitti", "euroc". Throws InputError (file = "--format") otherwise.
-TrajectoryFormat ParseTrajectoryFormat(const std::string& name);
-std::string FormatName(TrajectoryFormat format);
+/// The formats' names in messages and on the command line (--format).
+inline constexpr EnumName<TrajectoryFormat> kTrajectoryFormatNames[] = {
+    {TrajectoryFormat::kTum, "tum"},
+    {TrajectoryFormat::kKitti, "kitti"},
+    {TrajectoryFormat::kEuroc, "euroc"}};
+std::string FormatName(TrajectoryFormat format);  ///< its name in kTrajectoryFormatNames
 /// Detects the format from the first data line: commas -> EuRoC, 12 fields -> KITTI, 8 -> TUM.
 /// Throws InputError when the file cannot be read, holds no data line or fits no format.
 TrajectoryFormat DetectTrajectoryFormat(const std::string& path);

@@ -10,15 +10,20 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/core/trajectory.hpp"
 
 namespace furrow::eval {
 
 enum class AlignmentMode { kNone, kSe3, kSim3, kOrigin, kPosYaw };
-
-/// "none", "se3", "sim3", "origin", "posyaw"; std::nullopt for anything else.
-std::optional<AlignmentMode> ParseAlignmentMode(const std::string& name);
-std::string AlignmentModeName(AlignmentMode mode);
+/// The modes' names in reports and on the command line (--align).
+inline constexpr EnumName<AlignmentMode> kAlignmentModeNames[] = {
+    {AlignmentMode::kNone, "none"},
+    {AlignmentMode::kSe3, "se3"},
+    {AlignmentMode::kSim3, "sim3"},
+    {AlignmentMode::kOrigin, "origin"},
+    {AlignmentMode::kPosYaw, "posyaw"}};
+std::string AlignmentModeName(AlignmentMode mode);  ///< its name in kAlignmentModeNames
 
 /// A similarity transform from the estimate's world to the reference's world.
 struct Alignment {

@@ -1,5 +1,11 @@
 // Config structs of the frontend (plain data with inline defaults; filled from YAML by config/).
+// Each struct's YAML keys (key, unit, range, one-line doc) are declared once, by the *Fields()
+// function after it, defined in frontend/src/config_fields.cpp.
 #pragma once
+
+#include <vector>
+
+#include "furrow/core/config_fields.hpp"
 
 namespace furrow::frontend {
 
@@ -11,6 +17,8 @@ struct OrbConfig {
   int min_fast = 7;           ///< FAST threshold of the fallback for cells with no corner
   int cell_px = 35;           ///< grid cell size for FAST, pixels
 };
+/// Keys of section frontend.orb.
+std::vector<Field<OrbConfig>> OrbFields();
 
 struct StereoMatchConfig {
   double min_depth_m = 0.4;         ///< nearest accepted depth, metres (largest disparity fB/near)
@@ -23,6 +31,8 @@ struct StereoMatchConfig {
   double sad_outlier_factor = 2.1;  ///< drop matches with SAD >= factor * median SAD
   bool refine_on_level0 = true;  ///< re-refine matches of octave > 0 on level 0 (finer disparity)
 };
+/// Keys of section frontend.stereo.
+std::vector<Field<StereoMatchConfig>> StereoMatchFields();
 
 /// Frame-to-keyframe tracking: guided matching, RANSAC PnP, robust stereo refinement.
 struct TrackingConfig {
@@ -61,6 +71,8 @@ struct TrackingConfig {
   int min_init_points = 80;         ///< stereo points a frame needs to start a segment
   double max_speed_mps = 30.0;      ///< refinement jumping faster than this: tracking lost, m/s
 };
+/// Keys of section frontend.tracking.
+std::vector<Field<TrackingConfig>> TrackingFields();
 
 /// Keyframe selection (ALGORITHM.md section 7), on the pose relative to the last keyframe.
 struct KeyframeConfig {
@@ -68,6 +80,8 @@ struct KeyframeConfig {
   double max_rotation_deg = 10.0;     ///< new keyframe after this rotation, degrees
   double min_tracked_fraction = 0.5;  ///< new keyframe when inliers < fraction * keyframe points
 };
+/// Keys of section frontend.keyframe.
+std::vector<Field<KeyframeConfig>> KeyframeFields();
 
 /// Everything frontend::Odometry needs.
 struct FrontendConfig {
@@ -76,5 +90,7 @@ struct FrontendConfig {
   TrackingConfig tracking;   ///< frame-to-keyframe tracking
   KeyframeConfig keyframe;   ///< keyframe policy
 };
+/// Keys of section frontend: the four above, as orb.*, stereo.*, tracking.*, keyframe.*.
+std::vector<Field<FrontendConfig>> FrontendFields();
 
 }  // namespace furrow::frontend

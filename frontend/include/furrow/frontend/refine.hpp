@@ -12,7 +12,6 @@
 
 #include "furrow/core/pose.hpp"
 #include "furrow/core/stereo_camera.hpp"
-#include "furrow/frontend/config.hpp"
 
 namespace furrow::frontend {
 
@@ -21,6 +20,17 @@ struct StereoObservation {
   Eigen::Matrix3d cov_p_m = Eigen::Matrix3d::Zero();    ///< its covariance, m^2 (zero: exact)
   Eigen::Vector3d z = Eigen::Vector3d::Zero();          ///< measured (u_left, v, u_right), pixels
   Eigen::Matrix3d cov_z = Eigen::Matrix3d::Identity();  ///< covariance of z, pixels^2
+};
+
+/// The refinement's schedule (ORB-SLAM's PoseOptimization: 4 rounds of 10 iterations, 95 % cut).
+/// Its callers fill it from their own config: the tracking from TrackingConfig, the loop
+/// detector from loop::GeometryConfig.
+struct RefineOptions {
+  double outlier_chi2 = 7.815;  ///< chi-square (3 DoF, 95 %) above which a match is an outlier
+  double huber_delta = 2.796;   ///< Huber threshold on the whitened residual norm (sqrt(chi2)),
+                                ///< in every round but the last
+  int rounds = 4;               ///< outlier classification rounds
+  int iterations = 10;          ///< Gauss-Newton iterations per round at most
 };
 
 struct RefineResult {
@@ -32,10 +42,9 @@ struct RefineResult {
   int iterations = 0;   ///< Gauss-Newton iterations over all rounds
 };
 
-/// Uses config.outlier_chi2, huber_delta, refine_rounds and refine_iterations.
 RefineResult RefineStereoPose(const std::vector<StereoObservation>& observations,
                               const Pose& T_m_c_initial, const StereoCamera& camera,
-                              const TrackingConfig& config);
+                              const RefineOptions& options);
 
 /// Stereo projection (u_left, v, u_right) of p_c; its 3x3 Jacobian d z / d p_c.
 Eigen::Vector3d ProjectStereo(const StereoCamera& camera, const Eigen::Vector3d& p_c);

@@ -2,10 +2,15 @@
 // YAML by config/. Improved mode uses the *_s fields (seconds, from keyframe stamps); faithful
 // and mono modes reproduce StereoLoopDetector / DLoopDetector and use the *_frames fields, counted
 // in database entries (one entry per processed keyframe, as the released code counts frames).
+// Each struct's YAML keys (key, unit, range, one-line doc) are declared once, by the *Fields()
+// function after it, defined in loop/src/config_fields.cpp.
 #pragma once
 
 #include <cstdint>
-#include <string>
+#include <vector>
+
+#include "furrow/core/config_fields.hpp"
+#include "furrow/core/enum_names.hpp"
 
 namespace furrow::loop {
 
@@ -14,9 +19,10 @@ enum class Mode {
   kFaithful,  ///< released StereoLoopDetector: frame counts, plain iterative PnP, SLD quirks
   kMono,      ///< DLoopDetector's monocular check (fundamental-matrix RANSAC), frame counts
 };
-/// "improved" | "faithful" | "mono"; false when unknown.
-bool ParseMode(const std::string& name, Mode* out);
-const char* ToString(Mode mode);
+/// The modes' names in config files, reports and on the command line.
+inline constexpr EnumName<Mode> kModeNames[] = {
+    {Mode::kImproved, "improved"}, {Mode::kFaithful, "faithful"}, {Mode::kMono, "mono"}};
+const char* ToString(Mode mode);  ///< its name in kModeNames
 
 /// Stages 2-5: database query, normalised score, islands, temporal consistency.
 struct RetrievalConfig {
@@ -37,6 +43,8 @@ struct RetrievalConfig {
   int max_group_gap_frames = 30;       ///< island-to-island gap for consistency, entries
   int max_query_gap_frames = 20;       ///< query-to-query gap before the chain resets, entries
 };
+/// Keys of section loop.retrieval.
+std::vector<Field<RetrievalConfig>> RetrievalFields();
 
 /// Stage 6: geometric verification.
 struct GeometryConfig {
@@ -66,11 +74,15 @@ struct GeometryConfig {
   int f_iterations = 500;       ///< F-RANSAC maximum iterations
   double f_confidence = 0.99;   ///< F-RANSAC confidence
 };
+/// Keys of section loop.geometry (scale_factor and seed are the pipeline's, not keys).
+std::vector<Field<GeometryConfig>> GeometryFields();
 
 struct LoopConfig {
   Mode mode = Mode::kImproved;  ///< improved | faithful | mono
   RetrievalConfig retrieval;
   GeometryConfig geometry;
 };
+/// Keys of section loop: mode, retrieval.*, geometry.*.
+std::vector<Field<LoopConfig>> LoopFields();
 
 }  // namespace furrow::loop

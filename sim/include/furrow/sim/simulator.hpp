@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/core/frame.hpp"
 #include "furrow/core/stereo_camera.hpp"
 
@@ -20,9 +21,11 @@ namespace furrow::sim {
 /// field: aliased crop rows; orchard: tree rows, revisits in the opposite direction;
 /// distinctive: the field's path in a non-repetitive world (a control).
 enum class Scenario { kField, kOrchard, kDistinctive };
-/// "field" | "orchard" | "distinctive"; anything else throws InputError (file "--scenario").
-Scenario ParseScenario(const std::string& name);
-std::string ScenarioName(Scenario scenario);
+/// The scenarios' names in world.yaml and on the command line (--scenario).
+inline constexpr EnumName<Scenario> kScenarioNames[] = {{Scenario::kField, "field"},
+                                                        {Scenario::kOrchard, "orchard"},
+                                                        {Scenario::kDistinctive, "distinctive"}};
+std::string ScenarioName(Scenario scenario);  ///< its name in kScenarioNames
 
 struct SimConfig {
   Scenario scenario = Scenario::kField;  ///< world and path preset

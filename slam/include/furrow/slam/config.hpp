@@ -1,6 +1,12 @@
 // Config of the system (YAML section `pipeline`): which loops reach the graph and how the ledger
-// judges each. Plain data with inline defaults; config/ fills it from YAML.
+// judges each. Plain data with inline defaults; config/ fills it from YAML. Its YAML keys (key,
+// unit, range, one-line doc) are declared once, by PipelineFields(), defined in
+// slam/src/config_fields.cpp.
 #pragma once
+
+#include <vector>
+
+#include "furrow/core/config_fields.hpp"
 
 namespace furrow::slam {
 
@@ -20,5 +26,7 @@ struct PipelineConfig {
                                  ///< the ATE by more than this fraction of the ATE without it
   double verdict_abs_m = 0.005;  ///< ... and by more than this, metres
 };
+/// Keys of section pipeline.
+std::vector<Field<PipelineConfig>> PipelineFields();
 
 }  // namespace furrow::slam

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/enum_names.hpp"
+
 namespace furrow::vocab {
 
 using WordId = std::uint32_t;   ///< index of a leaf, in node-id order
@@ -44,12 +46,18 @@ Norm NormFor(Scoring scoring);
 /// Divides v by its L1 or L2 norm (nothing for kNone or a zero vector).
 void Normalize(BowVector& v, Norm norm);
 
-/// Names as used on the command line and in `furrow vocab info`: "tf-idf", "tf", "idf",
-/// "binary"; "l1", "l2", "chi-square", "kl", "bhattacharyya", "dot".
-std::string ToString(Weighting w);
-std::string ToString(Scoring s);
-/// Inverse of ToString; false when the name is unknown.
-bool ParseWeighting(const std::string& name, Weighting* out);
-bool ParseScoring(const std::string& name, Scoring* out);
+/// Names as used on the command line and in `furrow vocab info`.
+inline constexpr EnumName<Weighting> kWeightingNames[] = {{Weighting::kTfIdf, "tf-idf"},
+                                                          {Weighting::kTf, "tf"},
+                                                          {Weighting::kIdf, "idf"},
+                                                          {Weighting::kBinary, "binary"}};
+inline constexpr EnumName<Scoring> kScoringNames[] = {{Scoring::kL1, "l1"},
+                                                      {Scoring::kL2, "l2"},
+                                                      {Scoring::kChiSquare, "chi-square"},
+                                                      {Scoring::kKl, "kl"},
+                                                      {Scoring::kBhattacharyya, "bhattacharyya"},
+                                                      {Scoring::kDot, "dot"}};
+std::string ToString(Weighting w);  ///< its name in kWeightingNames
+std::string ToString(Scoring s);    ///< its name in kScoringNames
 
 }  // namespace furrow::vocab

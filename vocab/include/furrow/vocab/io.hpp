@@ -14,16 +14,18 @@
 #include <string>
 #include <string_view>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/vocab/vocabulary.hpp"
 
 namespace furrow::vocab {
 
 enum class VocabFormat { kText, kYaml, kBinary };
+/// The formats' names on the command line (--from, --format).
+inline constexpr EnumName<VocabFormat> kVocabFormatNames[] = {
+    {VocabFormat::kText, "text"}, {VocabFormat::kYaml, "yaml"}, {VocabFormat::kBinary, "binary"}};
 
 /// By extension: .txt text; .yml .yaml .xml (also .gz) YAML; .fvoc binary. Throws InputError.
 VocabFormat FormatFromPath(const std::string& path);
-/// "text", "yaml", "binary"; false when unknown.
-bool ParseFormat(const std::string& name, VocabFormat* out);
 
 Vocabulary ReadVocabulary(const std::string& path);  ///< format from the extension
 Vocabulary ReadVocabulary(const std::string& path, VocabFormat format);

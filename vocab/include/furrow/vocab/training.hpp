@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "furrow/core/enum_names.hpp"
 #include "furrow/vocab/vocabulary.hpp"
 
 namespace furrow::vocab {
@@ -16,6 +17,9 @@ namespace furrow::vocab {
 /// How k-means++ draws the next seed: with probability proportional to D(x)^2, the distance to
 /// the closest seed so far (k-means++ as published), or to D(x) as DBoW2's code does.
 enum class Seeding { kKMeansPlusPlus, kDbow2 };
+/// Names on the command line (`furrow vocab train --seeding`).
+inline constexpr EnumName<Seeding> kSeedingNames[] = {{Seeding::kKMeansPlusPlus, "kmeans++"},
+                                                      {Seeding::kDbow2, "dbow2"}};
 
 struct TrainingOptions {
   int k = 10;                                  ///< branching factor (children per node), 2..20
