@@ -3,13 +3,14 @@
 // from ../shared/data when present; otherwise of a synthetic 4541-pose, 3.7 km trajectory.
 // Prints the median and best of 20 runs in milliseconds. Run from the repository root.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <vector>
 
+#include "furrow/core/statistics.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 #include "furrow/eval/eval.hpp"
 
@@ -54,12 +55,10 @@ int main() {
   std::vector<double> ms;
   furrow::eval::EvalResult result;
   for (int run = 0; run < kRuns; ++run) {
-    const auto start = std::chrono::steady_clock::now();
+    const furrow::Stopwatch watch;
     result = furrow::eval::Evaluate(ref, est, config);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count());
+    ms.push_back(watch.ElapsedMs());
   }
-  std::sort(ms.begin(), ms.end());
   std::printf("ATE rmse %.5f m, KITTI t_err %.4f %%, r_err %.4f deg/100m, %zu segments\n",
               result.ate.rmse, result.kitti ? result.kitti->t_err_pct : 0.0,
               result.kitti ? result.kitti->r_err_deg_per_100m : 0.0,
@@ -67,6 +66,6 @@ int main() {
   std::printf(
       "furrow eval (associate, align se3, ATE, RPE, KITTI drift): median %.2f ms, best %.2f "
       "ms over %d runs\n",
-      ms[ms.size() / 2], ms.front(), kRuns);
+      furrow::Percentile(ms, 50.0), *std::min_element(ms.begin(), ms.end()), kRuns);
   return result.valid ? 0 : 1;
 }

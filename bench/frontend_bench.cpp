@@ -10,7 +10,6 @@
 // same way and call them from main.
 // Usage: furrow_frontend_bench [LEFT RIGHT] [--reps N]
 //   default pair: ../shared/data/stereo/kitti_pair/{left,right}.png, resized to 1024x544.
-#include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -43,11 +42,6 @@ double ProcessCpuMs() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
-double WallMs() {
-  using Clock = std::chrono::steady_clock;
-  return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
 }
 
 struct Frame {
@@ -88,11 +82,11 @@ void TimeExtraction(const Frame& f, int reps, StageTimer& timer, std::size_t& fe
 void TimeStereoExtraction(const Frame& f, int reps, StageTimer& timer) {
   for (int i = 0; i < reps; ++i) {
     for (const bool parallel : {false, true}) {
-      const double wall0 = WallMs();
+      const Stopwatch wall;
       const double cpu0 = ProcessCpuMs();
       const StereoFeatureSets s = ExtractOrbStereo(f.left, f.right, OrbConfig{}, parallel);
       const std::string name = parallel ? "extract pair parallel" : "extract pair sequential";
-      timer.Add(name + " (wall)", WallMs() - wall0);
+      timer.Add(name + " (wall)", wall.ElapsedMs());
       timer.Add(name + " (cpu)", ProcessCpuMs() - cpu0);
     }
   }
@@ -123,7 +117,7 @@ void PrintTargets(const StageTimer& timer) {
   for (const StageStats& s : timer.Stats()) {
     if (s.stage == "extract one image (cpu)") {
       std::printf("extraction per image: median %.2f ms, p95 %.2f ms (target < 15 ms): %s\n",
-                  s.median_ms, s.p95_ms, s.p95_ms < 15.0 ? "met" : "NOT met");
+                  s.ms.median, s.ms.p95, s.ms.p95 < 15.0 ? "met" : "NOT met");
     }
   }
 }

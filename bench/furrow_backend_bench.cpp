@@ -4,7 +4,6 @@
 // memory is its own. Run from the project root:
 //   build/bench/furrow_backend_bench [pose_graphs_dir] [repeats]
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +17,8 @@
 
 #include "furrow/backend/backend.hpp"
 #include "furrow/backend/g2o.hpp"
+#include "furrow/core/statistics.hpp"
+#include "furrow/core/stopwatch.hpp"
 
 namespace {
 
@@ -60,9 +61,8 @@ double CpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
+double Median(const std::vector<double>& v) {
+  return furrow::Percentile(v, 50.0);
 }
 
 void Run(const std::string& dir, const Case& c, int repeats) {
@@ -81,9 +81,9 @@ void Run(const std::string& dir, const Case& c, int repeats) {
   std::size_t vertices = 0, edges = 0;
   for (int r = 0; r < repeats; ++r) {
     ResetPeakMemory();
-    const auto t0 = std::chrono::steady_clock::now();
+    const furrow::Stopwatch reading;
     furrow::PoseGraph graph = furrow::backend::ReadG2o(path);
-    read_s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    read_s.push_back(reading.ElapsedS());
     const double cpu0 = CpuSeconds();
     summary = furrow::backend::Optimize(graph, config);
     cpu_s.push_back(CpuSeconds() - cpu0);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/statistics.hpp"
 #include "furrow/frontend/config.hpp"
 #include "furrow/frontend/features.hpp"
 #include "furrow/loop/detector.hpp"
@@ -34,12 +35,6 @@ double CpuMs() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
-
-double Quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
 }
 
 struct BenchKeyframe {
@@ -90,8 +85,8 @@ void RetrievalTiming(const std::vector<BenchKeyframe>& keyframes, const vocab::V
       const std::size_t from = cpu.size() - std::min<std::size_t>(500, cpu.size());
       const std::vector<double> c(cpu.begin() + static_cast<long>(from), cpu.end());
       const std::vector<double> s(stages.begin() + static_cast<long>(from), stages.end());
-      std::printf("  %8d | %6.2f ms %6.2f ms | %6.2f ms %6.2f ms\n", n, Quantile(c, 0.5),
-                  Quantile(c, 0.95), Quantile(s, 0.5), Quantile(s, 0.95));
+      std::printf("  %8d | %6.2f ms %6.2f ms | %6.2f ms %6.2f ms\n", n, Percentile(c, 50.0),
+                  Percentile(c, 95.0), Percentile(s, 50.0), Percentile(s, 95.0));
     }
   }
 }
@@ -120,9 +115,9 @@ void GeometryTiming(const std::vector<BenchKeyframe>& keyframes, const vocab::Vo
       "reported matches\n",
       wall.size(), loops);
   std::printf("  detector (all entries tried) wall median %.2f ms, p95 %.2f ms\n",
-              Quantile(wall, 0.5), Quantile(wall, 0.95));
+              Percentile(wall, 50.0), Percentile(wall, 95.0));
   std::printf("  VerifyPair on the best pair, cpu median %.2f ms, p95 %.2f ms\n",
-              Quantile(cpu, 0.5), Quantile(cpu, 0.95));
+              Percentile(cpu, 50.0), Percentile(cpu, 95.0));
 }
 
 }  // namespace

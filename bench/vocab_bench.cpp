@@ -8,7 +8,6 @@
 // Usage: furrow_vocab_bench [--quick]   (--quick: 10^5 words only, database up to 1000)
 // Query cost is proportional to the postings visited (entries x words shared with the query),
 // so it is printed with the figures.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/vocab/vocab.hpp"
 
 namespace {
@@ -187,10 +187,9 @@ void BenchTraining(std::mt19937_64& rng) {
   for (const int threads : {1, hw}) {
     o.threads = threads;
     std::mt19937_64 train_rng(1);
-    const auto t0 = std::chrono::steady_clock::now();  // wall time: several threads
+    const furrow::Stopwatch wall;  // wall time: several threads
     const Vocabulary voc = Train(images, o, train_rng);
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms = wall.ElapsedMs();
     const std::string bytes = FormatBinary(voc);
     if (first.empty()) first = bytes;
     std::printf(

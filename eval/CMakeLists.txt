@@ -6,7 +6,6 @@ furrow_library(furrow_eval
     src/association.cpp
     src/eval.cpp
     src/json.cpp
-    src/json_writer.cpp
     src/kitti_drift.cpp
     src/loop_metrics.cpp
     src/metrics.cpp

@@ -1,18 +1,15 @@
-#include <charconv>
 #include <string>
 
 #include "furrow/backend/g2o.hpp"
 #include "furrow/core/atomic_file.hpp"
+#include "furrow/core/format.hpp"
 
 namespace furrow::backend {
 namespace {
 
-// Shortest text that reads back to the same double.
 void Put(std::string& out, double v) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
   out += ' ';
-  out.append(buffer, result.ptr);
+  out += Shortest(v);
 }
 
 void Put(std::string& out, std::int64_t v) {

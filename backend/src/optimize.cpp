@@ -1,7 +1,6 @@
-#include <chrono>
-
 #include "chordal.hpp"
 #include "furrow/backend/backend.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "gnc.hpp"
 #include "graph_index.hpp"
 #include "optimize_internal.hpp"
@@ -14,10 +13,6 @@ using internal::GraphIndex;
 using internal::GraphProblem;
 
 constexpr int kMaxDecisionRounds = 3;
-
-double SecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 bool HasLoops(const PoseGraph& graph) {
   for (const PoseGraphEdge& e : graph.edges) {
@@ -97,7 +92,7 @@ namespace internal {
 
 Summary OptimizeGraph(PoseGraph& graph, const BackendConfig& config,
                       const std::set<std::int64_t>& rejected_before) {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch watch;
   const GraphIndex index = internal::IndexGraph(graph, config.information_floor);
   Summary summary;
   summary.components = index.components;
@@ -107,11 +102,11 @@ Summary OptimizeGraph(PoseGraph& graph, const BackendConfig& config,
   if (graph.edges.empty()) {
     summary.termination = "nothing_to_optimise";
     summary.converged = true;
-    summary.time_s = SecondsSince(start);
+    summary.time_s = watch.ElapsedS();
     return summary;
   }
   Initialise(graph, index, problem, config);
-  summary.init_time_s = SecondsSince(start);
+  summary.init_time_s = watch.ElapsedS();
   summary.initialised_cost = problem.Cost();
 
   const double chi2_threshold = graph.planar ? config.loop_chi2_2d : config.loop_chi2_3d;
@@ -127,7 +122,7 @@ Summary OptimizeGraph(PoseGraph& graph, const BackendConfig& config,
     summary.rejected_loops = internal::RejectedLoops(problem, EdgeIds(graph), chi2_threshold);
   }
   problem.Store(graph);
-  summary.time_s = SecondsSince(start);
+  summary.time_s = watch.ElapsedS();
   return summary;
 }
 

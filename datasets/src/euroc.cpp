@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/format.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 #include "text.hpp"
 
@@ -46,9 +47,8 @@ void WarnUnpaired(const std::vector<double>& unpaired, const std::string& camera
                   const std::string& other, double max_dt_s, std::vector<std::string>* warnings) {
   if (unpaired.empty()) return;
   warnings->push_back(std::to_string(unpaired.size()) + " " + camera + " frame(s) have no " +
-                      other + " frame within " + detail::FormatExact(max_dt_s) +
-                      " s and are skipped (first at t = " + detail::FormatFixed(unpaired[0], 6) +
-                      " s)");
+                      other + " frame within " + Shortest(max_dt_s) +
+                      " s and are skipped (first at t = " + Fixed(unpaired[0], 6) + " s)");
 }
 
 /// Pairs left and right frames whose stamps differ by at most max_dt_s (both lists sorted).

@@ -3,7 +3,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <fstream>
 #include <system_error>
 
@@ -112,22 +111,6 @@ std::string FormatNanoseconds(double t_s) {
   const long long frac_ns = std::llround((t_s - whole) * 1e9);
   const long long total = static_cast<long long>(whole) * 1000000000LL + frac_ns;
   return std::to_string(total);
-}
-
-std::string FormatExact(double v) {
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
-  return std::string(buffer, result.ptr);
-}
-
-std::string FormatFixed9(double v) {
-  return FormatFixed(v, 9);
-}
-
-std::string FormatFixed(double v, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, v);
-  return buffer;
 }
 
 }  // namespace furrow::datasets::detail

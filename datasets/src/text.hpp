@@ -27,11 +27,5 @@ double ParseNumber(const std::string& field, const std::string& file, int line,
 double ParseNanoseconds(const std::string& field, const std::string& file, int line);
 /// Nanoseconds of a stamp in seconds, as an integer string (inverse of ParseNanoseconds).
 std::string FormatNanoseconds(double t_s);
-/// Shortest text that reads back as exactly v.
-std::string FormatExact(double v);
-/// printf-style "%.9f".
-std::string FormatFixed9(double v);
-/// printf-style "%.*f" with `digits` decimals.
-std::string FormatFixed(double v, int digits);
 
 }  // namespace furrow::datasets::detail

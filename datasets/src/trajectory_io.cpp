@@ -4,6 +4,7 @@
 
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/format.hpp"
 #include "text.hpp"
 
 namespace furrow::datasets {
@@ -74,9 +75,8 @@ void CheckIncreasing(const Trajectory& trajectory, const std::vector<TextLine>& 
   for (std::size_t i = 1; i < trajectory.size(); ++i) {
     if (!(trajectory[i].t_s > trajectory[i - 1].t_s)) {
       throw InputError(path, LineLocation(lines[i].number),
-                       "stamp " + detail::FormatFixed9(trajectory[i].t_s) +
-                           " is not after the previous one (" +
-                           detail::FormatFixed9(trajectory[i - 1].t_s) + ", " +
+                       "stamp " + Fixed(trajectory[i].t_s, 9) + " is not after the previous one (" +
+                           Fixed(trajectory[i - 1].t_s, 9) + ", " +
                            LineLocation(lines[i - 1].number) + ")");
     }
   }
@@ -132,24 +132,23 @@ std::string PoseLine(const StampedPose& sp, TrajectoryFormat format) {
   FURROW_CHECK(sp.pose.IsFinite(), "writing a non-finite pose");
   const Eigen::Vector3d& t = sp.pose.translation();
   const Eigen::Quaterniond& q = sp.pose.quaternion();
-  using detail::FormatExact;
   if (format == TrajectoryFormat::kKitti) {
     const Matrix34d T = sp.pose.Matrix34();
     std::string line;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 4; ++c)
-        line += (line.empty() ? "" : " ") + FormatExact(T(r, c));
+        line += (line.empty() ? "" : " ") + Shortest(T(r, c));
     }
     return line + "\n";
   }
   if (format == TrajectoryFormat::kTum) {
-    return detail::FormatFixed9(sp.t_s) + " " + FormatExact(t.x()) + " " + FormatExact(t.y()) +
-           " " + FormatExact(t.z()) + " " + FormatExact(q.x()) + " " + FormatExact(q.y()) + " " +
-           FormatExact(q.z()) + " " + FormatExact(q.w()) + "\n";
+    return Fixed(sp.t_s, 9) + " " + Shortest(t.x()) + " " + Shortest(t.y()) + " " +
+           Shortest(t.z()) + " " + Shortest(q.x()) + " " + Shortest(q.y()) + " " + Shortest(q.z()) +
+           " " + Shortest(q.w()) + "\n";
   }
-  return detail::FormatNanoseconds(sp.t_s) + "," + FormatExact(t.x()) + "," + FormatExact(t.y()) +
-         "," + FormatExact(t.z()) + "," + FormatExact(q.w()) + "," + FormatExact(q.x()) + "," +
-         FormatExact(q.y()) + "," + FormatExact(q.z()) + "\n";
+  return detail::FormatNanoseconds(sp.t_s) + "," + Shortest(t.x()) + "," + Shortest(t.y()) + "," +
+         Shortest(t.z()) + "," + Shortest(q.w()) + "," + Shortest(q.x()) + "," + Shortest(q.y()) +
+         "," + Shortest(q.z()) + "\n";
 }
 
 }  // namespace
@@ -220,7 +219,7 @@ std::vector<double> ReadTimes(const std::string& path) {
 void WriteTimes(const std::string& path, const std::vector<double>& times) {
   std::string contents;
   for (double t : times)
-    contents += detail::FormatFixed9(t) + "\n";
+    contents += Fixed(t, 9) + "\n";
   WriteFileAtomic(path, contents);
 }
 

@@ -2,8 +2,6 @@
 
 #include <limits>
 
-#include "json_writer.hpp"
-
 namespace furrow::eval {
 namespace {
 
@@ -62,8 +60,8 @@ void WriteKitti(JsonWriter* json, const KittiDrift& drift) {
 
 }  // namespace
 
-std::string ToJson(const EvalResult& result, const std::string& name, int indent) {
-  JsonWriter json(indent);
+void WriteJson(const EvalResult& result, const std::string& name, JsonWriter* out) {
+  JsonWriter& json = *out;
   json.BeginObject();
   if (!name.empty()) json.String("estimate", name);
   json.Bool("valid", result.valid);
@@ -84,6 +82,11 @@ std::string ToJson(const EvalResult& result, const std::string& name, int indent
   json.Number("est_length_m", result.est_length_m);
   json.Number("duration_s", result.duration_s);
   json.EndObject();
+}
+
+std::string ToJson(const EvalResult& result, const std::string& name, int indent) {
+  JsonWriter json(indent);
+  WriteJson(result, name, &json);
   return json.str();
 }
 

@@ -4,45 +4,38 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <unordered_map>
+
+#include "furrow/core/revisit.hpp"
 
 namespace furrow::eval {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-double Percentile(const std::vector<double>& sorted, double p) {
-  const double rank = p * static_cast<double>(sorted.size() - 1);
-  const std::size_t lo = static_cast<std::size_t>(std::floor(rank));
-  const std::size_t hi = std::min(sorted.size() - 1, lo + 1);
-  return sorted[lo] + (rank - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
-}
-
-/// What a keyframe revisits: whether any keyframe with ground truth at least min_gap_s older
-/// lies within gt_radius_m, and the stamps of those seen the same way and the opposite way
-/// (optical axes within max_view_angle_deg of equal or of opposite, horizontally).
-struct Revisit {
+/// What a keyframe revisits (furrow::ClassifyRevisit, 3D distances): whether it revisits any
+/// older keyframe with ground truth, and the stamps of those seen the same way and the opposite
+/// way.
+struct KeyframeRevisits {
   bool any = false;
   std::vector<double> ref_t[2];  ///< [1]: same way, [0]: opposite
 };
 
-std::vector<Revisit> Revisits(const std::vector<MetricsKeyframe>& keyframes,
-                              const LoopMetricsConfig& config) {
-  const double cos_max = std::cos(config.max_view_angle_deg * M_PI / 180.0);
-  std::vector<Revisit> out(keyframes.size());
+std::vector<KeyframeRevisits> Revisits(const std::vector<MetricsKeyframe>& keyframes,
+                                       const LoopMetricsConfig& config) {
+  const RevisitCriteria criteria{config.gt_radius_m, config.min_gap_s, config.max_view_angle_deg,
+                                 /*horizontal=*/false};
+  std::vector<KeyframeRevisits> out(keyframes.size());
   for (std::size_t i = 0; i < keyframes.size(); ++i) {
     if (!keyframes[i].T_w_c) continue;
-    const Pose& a = *keyframes[i].T_w_c;
     for (std::size_t j = 0; j < i; ++j) {
-      if (!keyframes[j].T_w_c || keyframes[j].t_s > keyframes[i].t_s - config.min_gap_s) continue;
-      const Pose& b = *keyframes[j].T_w_c;
-      if ((a.translation() - b.translation()).norm() >= config.gt_radius_m) continue;
+      if (!keyframes[j].T_w_c) continue;
+      const Revisit r = ClassifyRevisit(keyframes[j].t_s, *keyframes[j].T_w_c, keyframes[i].t_s,
+                                        *keyframes[i].T_w_c, criteria);
+      if (r == Revisit::kNone) continue;
       out[i].any = true;
-      const Eigen::Vector2d za = a.rotation().col(2).head<2>().normalized();
-      const Eigen::Vector2d zb = b.rotation().col(2).head<2>().normalized();
-      const double c = za.dot(zb);
-      if (std::abs(c) >= cos_max) out[i].ref_t[c > 0.0 ? 1 : 0].push_back(keyframes[j].t_s);
+      if (r == Revisit::kSameWay) out[i].ref_t[1].push_back(keyframes[j].t_s);
+      if (r == Revisit::kOppositeWay) out[i].ref_t[0].push_back(keyframes[j].t_s);
     }
   }
   return out;
@@ -61,8 +54,8 @@ bool Continues(const std::vector<double>& previous, const std::vector<double>& c
 /// Runs of keyframes revisiting the same (or the opposite) way; a run ends at a gap of
 /// event_gap_s or more in time, or where the older place revisited jumps (Continues).
 void GroupEvents(const std::vector<MetricsKeyframe>& keyframes,
-                 const std::vector<Revisit>& revisits, bool same, const LoopMetricsConfig& config,
-                 std::vector<RevisitEvent>* events) {
+                 const std::vector<KeyframeRevisits>& revisits, bool same,
+                 const LoopMetricsConfig& config, std::vector<RevisitEvent>* events) {
   const std::vector<double>* previous = nullptr;
   RevisitEvent* e = nullptr;
   for (std::size_t i = 0; i < keyframes.size(); ++i) {
@@ -99,19 +92,6 @@ void Credit(std::int64_t query_id, double match_t_s, const LoopMetricsConfig& co
 
 }  // namespace
 
-Stats Summarise(std::vector<double> values) {
-  Stats s;
-  if (values.empty()) return s;
-  std::sort(values.begin(), values.end());
-  s.count = static_cast<int>(values.size());
-  s.median = Percentile(values, 0.5);
-  s.p90 = Percentile(values, 0.9);
-  s.p95 = Percentile(values, 0.95);
-  s.max = values.back();
-  s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(s.count);
-  return s;
-}
-
 DetectionCheck CheckDetection(const Pose& T_w_q, const Pose& T_w_m, bool has_pose,
                               const Pose& T_m_q, const LoopMetricsConfig& config) {
   DetectionCheck c;
@@ -143,7 +123,7 @@ LoopMetrics EvaluateLoops(const std::vector<MetricsKeyframe>& keyframes,
   std::unordered_map<std::int64_t, std::size_t> index;
   for (std::size_t i = 0; i < keyframes.size(); ++i)
     index[keyframes[i].id] = i;
-  const std::vector<Revisit> revisits = Revisits(keyframes, config);
+  const std::vector<KeyframeRevisits> revisits = Revisits(keyframes, config);
   GroupEvents(keyframes, revisits, true, config, &m.events);
   GroupEvents(keyframes, revisits, false, config, &m.events);
   std::stable_sort(

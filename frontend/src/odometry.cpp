@@ -1,20 +1,13 @@
 #include "furrow/frontend/odometry.hpp"
 
-#include <chrono>
-
 #include "furrow/core/errors.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/frontend/features.hpp"
 #include "tracking.hpp"
 #include "tracking_measure.hpp"
 
 namespace furrow::frontend {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 bool UsableImage(const cv::Mat& image) {
   return !image.empty() && image.type() == CV_8UC1;
@@ -23,15 +16,15 @@ bool UsableImage(const cv::Mat& image) {
 /// ORB on both images and stereo matching; fills the counts and stage times of `result`.
 StereoFeatures ExtractAndMatch(const StereoFrame& frame, const StereoCamera& camera,
                                const FrontendConfig& config, TrackResult* result) {
-  Clock::time_point start = Clock::now();
+  Stopwatch watch;
   const FeatureSet left = ExtractOrb(frame.left, config.orb);
-  result->times.extract_left = MsSince(start);
-  start = Clock::now();
+  result->times.extract_left = watch.ElapsedMs();
+  watch.Restart();
   const FeatureSet right = ExtractOrb(frame.right, config.orb);
-  result->times.extract_right = MsSince(start);
-  start = Clock::now();
+  result->times.extract_right = watch.ElapsedMs();
+  watch.Restart();
   StereoFeatures stereo = MatchStereo(left, right, frame.left, frame.right, camera, config.stereo);
-  result->times.stereo = MsSince(start);
+  result->times.stereo = watch.ElapsedMs();
   result->counts.features_left = static_cast<int>(left.keypoints.size());
   result->counts.features_right = static_cast<int>(right.keypoints.size());
   result->counts.stereo_matches = static_cast<int>(stereo.size());
@@ -60,19 +53,19 @@ Odometry::Odometry(const StereoCamera& camera, const FrontendConfig& config)
 }
 
 TrackResult Odometry::Track(const StereoFrame& frame) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch watch;
   TrackResult result;
   if (!UsableImage(frame.left) || !UsableImage(frame.right)) {
     keyframe_.reset();
     result.reason = "empty or non 8-bit gray image";
   } else {
     StereoFeatures features = ExtractAndMatch(frame, camera_, config_, &result);
-    const Clock::time_point tracking = Clock::now();
+    const Stopwatch tracking;
     result = keyframe_ ? TrackFrame(frame, std::move(features), std::move(result))
                        : StartSegment(frame, std::move(features), std::move(result));
-    result.times.tracking = MsSince(tracking);
+    result.times.tracking = tracking.ElapsedMs();
   }
-  result.times.total = MsSince(start);
+  result.times.total = watch.ElapsedMs();
   return result;
 }
 

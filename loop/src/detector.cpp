@@ -3,19 +3,13 @@
 #include "furrow/loop/detector.hpp"
 
 #include <algorithm>
-#include <chrono>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/loop/geometry.hpp"
 
 namespace furrow::loop {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 /// A reproducible seed per (query, attempt): splitmix64 of the configured seed.
 std::uint64_t SeedFor(std::uint64_t seed, vocab::EntryId query, int attempt) {
@@ -50,17 +44,17 @@ LoopResult Detector::Process(std::int64_t keyframe_id, double t_s,
   const vocab::EntryId entry = static_cast<vocab::EntryId>(entries_.size());
 
   // 1. Bag of words of the stereo-matched left descriptors.
-  Clock::time_point start = Clock::now();
+  Stopwatch watch;
   const vocab::BowVector bow =
       vocabulary_.Transform(vocab::DescriptorsFromMat(features.left_descriptors));
-  result.times.bow_ms = MsSince(start);
+  result.times.bow_ms = watch.ElapsedMs();
 
   // 2. Query the older entries, then add this keyframe whatever the query returned.
-  start = Clock::now();
+  watch.Restart();
   const QueryOutcome query = QueryOlder(database_, bow, t_s, entry, config_, &scratch_);
   database_.Add(bow, {}, {static_cast<std::uint64_t>(keyframe_id), t_s});
   entries_.push_back(MakeEntryFeatures(features));
-  result.times.query_ms = MsSince(start);
+  result.times.query_ms = watch.ElapsedMs();
 
   const double ns = has_previous_ ? vocabulary_.Score(bow, previous_bow_) : 0.0;
   previous_bow_ = bow;
@@ -81,7 +75,7 @@ LoopResult Detector::Process(std::int64_t keyframe_id, double t_s,
 
 void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::EntryId query_entry,
                       LoopResult* result) {
-  const Clock::time_point start = Clock::now();
+  const Stopwatch watch;
   RetrievalDiagnostics& diag = result->retrieval;
   // 3. Normalised score.
   const NormaliseOutcome normalised = Normalise(results, ns, config_.retrieval);
@@ -89,12 +83,12 @@ void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::E
   diag.above_alpha = static_cast<int>(normalised.kept.size());
   if (normalised.low_ns) {
     result->status = LoopStatus::kLowNssFactor;
-    result->times.retrieval_ms = MsSince(start);
+    result->times.retrieval_ms = watch.ElapsedMs();
     return;
   }
   if (normalised.kept.empty()) {
     result->status = LoopStatus::kLowScores;
-    result->times.retrieval_ms = MsSince(start);
+    result->times.retrieval_ms = watch.ElapsedMs();
     return;
   }
   diag.best_normalised = normalised.kept.front().normalised;
@@ -109,7 +103,7 @@ void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::E
   const int best = BestIsland(islands);
   if (best < 0) {
     result->status = LoopStatus::kNoGroups;
-    result->times.retrieval_ms = MsSince(start);
+    result->times.retrieval_ms = watch.ElapsedMs();
     return;
   }
   const Island& island = islands[static_cast<std::size_t>(best)];
@@ -125,15 +119,15 @@ void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::E
   // 5. Temporal consistency: strictly more than k consistent islands in a row.
   diag.chain =
       window_.Update(island, query_entry, result->query_t_s, config_.retrieval, config_.mode);
-  result->times.retrieval_ms = MsSince(start);
+  result->times.retrieval_ms = watch.ElapsedMs();
   if (!TemporalWindow::Passes(diag.chain, config_.retrieval.k)) {
     result->status = LoopStatus::kNoTemporalConsistency;
     return;
   }
   // 6. Geometric check.
-  const Clock::time_point geometry_start = Clock::now();
+  const Stopwatch geometry;
   VerifyIsland(island, query_entry, result);
-  result->times.geometry_ms = MsSince(geometry_start);
+  result->times.geometry_ms = geometry.ElapsedMs();
 }
 
 void Detector::VerifyIsland(const Island& island, vocab::EntryId query_entry, LoopResult* result) {

@@ -3,9 +3,9 @@
 // when wrong), as the paper's figure; and box plots of the error distributions.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <unordered_map>
 
+#include "furrow/core/format.hpp"
 #include "furrow/report/loops_report.hpp"
 #include "furrow/report/svg.hpp"
 
@@ -13,12 +13,6 @@ namespace furrow::report {
 namespace {
 
 constexpr double kMapPx = 640.0, kMargin = 56.0, kBarH = 70.0;
-
-std::string General(double v, int precision) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", precision, v);
-  return buffer;
-}
 
 struct MapView {
   Eigen::Vector2d lo, hi;

@@ -2,10 +2,10 @@
 #include "furrow/report/loops_report.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <unordered_map>
 
+#include "furrow/core/format.hpp"
 #include "furrow/core/json.hpp"
 
 namespace furrow::report {
@@ -20,24 +20,20 @@ constexpr loop::LoopStatus kStatuses[] = {loop::LoopStatus::kLoopDetected,
                                           loop::LoopStatus::kNoTemporalConsistency,
                                           loop::LoopStatus::kNoGeometricalConsistency};
 
-std::string Fixed(double v, int precision) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", precision, v);
-  return buffer;
-}
-
-std::string General(double v, int precision) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", precision, v);
-  return buffer;
-}
-
-std::string StatsJson(const eval::Stats& s, bool with_p95) {
-  std::string j = "{\"count\": " + std::to_string(s.count);
-  const auto num = [&](double v) { return s.count > 0 ? JsonNumber(v) : std::string("null"); };
-  j += ", \"median\": " + num(s.median) + ", \"mean\": " + num(s.mean) + ", \"p90\": " + num(s.p90);
-  if (with_p95) j += ", \"p95\": " + num(s.p95);
-  return j + ", \"max\": " + num(s.max) + "}";
+/// {"count": n, "median": ..., "mean": ..., "p90": ..., ["p95": ...,] "max": ...}, on one line;
+/// the statistics null without a sample.
+void WriteStats(JsonWriter* json, const std::string& key, const SampleStats& s, bool with_p95) {
+  const auto num = [&](const char* name, double v) {
+    json->Number(name, s.count > 0 ? std::optional<double>(v) : std::nullopt);
+  };
+  json->BeginObject(key, JsonWriter::Layout::kInline);
+  json->Integer("count", static_cast<long long>(s.count));
+  num("median", s.median);
+  num("mean", s.mean);
+  num("p90", s.p90);
+  if (with_p95) num("p95", s.p95);
+  num("max", s.max);
+  json->EndObject();
 }
 
 std::string Percent(std::optional<double> v) {
@@ -45,10 +41,6 @@ std::string Percent(std::optional<double> v) {
 }
 
 }  // namespace
-
-std::string JsonNumber(std::optional<double> value) {
-  return value ? furrow::JsonNumber(*value) : std::string("null");
-}
 
 void Evaluate(const eval::LoopMetricsConfig& config, LoopsRun* run) {
   std::unordered_map<std::int64_t, std::size_t> index;
@@ -75,7 +67,7 @@ void Evaluate(const eval::LoopMetricsConfig& config, LoopsRun* run) {
   if (any_gt) run->metrics = eval::EvaluateLoops(keyframes, detections, config);
 }
 
-std::vector<std::pair<std::string, eval::Stats>> StageTimes(
+std::vector<std::pair<std::string, SampleStats>> StageTimes(
     const std::vector<loop::LoopResult>& results) {
   std::vector<double> bow, query, retrieval, total, geometry;
   for (const loop::LoopResult& r : results) {
@@ -85,11 +77,11 @@ std::vector<std::pair<std::string, eval::Stats>> StageTimes(
     total.push_back(r.times.bow_ms + r.times.query_ms + r.times.retrieval_ms);
     if (r.times.geometry_ms > 0.0) geometry.push_back(r.times.geometry_ms);
   }
-  return {{"bow", eval::Summarise(bow)},
-          {"query", eval::Summarise(query)},
-          {"retrieval", eval::Summarise(retrieval)},
-          {"retrieval_total", eval::Summarise(total)},
-          {"geometry", eval::Summarise(geometry)}};
+  return {{"bow", Summarise(bow)},
+          {"query", Summarise(query)},
+          {"retrieval", Summarise(retrieval)},
+          {"retrieval_total", Summarise(total)},
+          {"geometry", Summarise(geometry)}};
 }
 
 std::vector<std::pair<std::string, int>> StatusCounts(
@@ -155,50 +147,62 @@ std::string LoopsCsv(const LoopsRun& run) {
 }
 
 std::string LoopsJson(const LoopsRun& run) {
-  std::ostringstream j;
-  j << "{\"log\": " << JsonQuote(run.log) << ", \"mode\": \"" << loop::ToString(run.mode)
-    << "\", \"keyframe_source\": " << JsonQuote(run.keyframe_source)
-    << ", \"frames\": " << run.frames << ", \"keyframes\": " << run.keyframes.size();
+  using Layout = JsonWriter::Layout;
+  JsonWriter j;
+  j.BeginObject("", Layout::kInline);
+  j.String("log", run.log);
+  j.String("mode", loop::ToString(run.mode));
+  j.String("keyframe_source", run.keyframe_source);
+  j.Integer("frames", static_cast<long long>(run.frames));
+  j.Integer("keyframes", static_cast<long long>(run.keyframes.size()));
   int detections = 0;
   for (const loop::LoopResult& r : run.results)
     detections += r.status == loop::LoopStatus::kLoopDetected ? 1 : 0;
-  j << ", \"detections\": " << detections;
+  j.Integer("detections", detections);
   const eval::LoopMetrics* m = run.metrics ? &*run.metrics : nullptr;
-  const auto count = [&](int v) { return m ? std::to_string(v) : std::string("null"); };
-  j << ", \"evaluated\": " << count(m ? m->evaluated : 0)
-    << ", \"correct\": " << count(m ? m->correct : 0) << ", \"wrong\": " << count(m ? m->wrong : 0)
-    << ", \"precision\": " << JsonNumber(m ? m->precision : std::nullopt)
-    << ", \"recall\": " << JsonNumber(m ? m->recall : std::nullopt)
-    << ", \"revisit_keyframes\": " << count(m ? m->revisit_keyframes : 0);
-  const eval::Stats none;
-  j << ", \"distance_error_m\": " << StatsJson(m ? m->distance_error_m : none, false)
-    << ", \"translation_error_m\": " << StatsJson(m ? m->translation_error_m : none, false)
-    << ", \"rotation_error_deg\": " << StatsJson(m ? m->rotation_error_deg : none, false)
-    << ", \"gt_distance_m\": " << StatsJson(m ? m->gt_distance_m : none, false);
-  j << ", \"revisit_events\": [";
+  const auto count = [&](const char* key, int v) {
+    if (m) {
+      j.Integer(key, v);
+    } else {
+      j.Null(key);
+    }
+  };
+  count("evaluated", m ? m->evaluated : 0);
+  count("correct", m ? m->correct : 0);
+  count("wrong", m ? m->wrong : 0);
+  j.Number("precision", m ? m->precision : std::nullopt);
+  j.Number("recall", m ? m->recall : std::nullopt);
+  count("revisit_keyframes", m ? m->revisit_keyframes : 0);
+  const SampleStats none;
+  WriteStats(&j, "distance_error_m", m ? m->distance_error_m : none, false);
+  WriteStats(&j, "translation_error_m", m ? m->translation_error_m : none, false);
+  WriteStats(&j, "rotation_error_deg", m ? m->rotation_error_deg : none, false);
+  WriteStats(&j, "gt_distance_m", m ? m->gt_distance_m : none, false);
+  j.BeginArray("revisit_events");
   for (std::size_t i = 0; m && i < m->events.size(); ++i) {
     const eval::RevisitEvent& e = m->events[i];
-    j << (i ? ", " : "") << "{\"t_first\": " << JsonNumber(e.t_first)
-      << ", \"t_last\": " << JsonNumber(e.t_last) << ", \"revisits_t\": ["
-      << JsonNumber(e.ref_t_first) << ", " << JsonNumber(e.ref_t_last)
-      << "], \"same_direction\": " << (e.same_direction ? "true" : "false")
-      << ", \"keyframes\": " << e.keyframes << ", \"correct\": " << e.correct << "}";
+    j.BeginObject();
+    j.Number("t_first", e.t_first);
+    j.Number("t_last", e.t_last);
+    j.NumberArray("revisits_t", {e.ref_t_first, e.ref_t_last});
+    j.Bool("same_direction", e.same_direction);
+    j.Integer("keyframes", e.keyframes);
+    j.Integer("correct", e.correct);
+    j.EndObject();
   }
-  j << "], \"status_counts\": {";
-  bool first = true;
-  for (const auto& [name, n] : StatusCounts(run.results)) {
-    j << (first ? "" : ", ") << "\"" << name << "\": " << n;
-    first = false;
-  }
-  j << "}, \"timing_ms\": {";
-  first = true;
-  for (const auto& [name, stats] : StageTimes(run.results)) {
-    j << (first ? "" : ", ") << "\"" << name << "\": " << StatsJson(stats, true);
-    first = false;
-  }
-  j << "}, \"keyframes_s\": " << JsonNumber(run.keyframes_s)
-    << ", \"detection_s\": " << JsonNumber(run.detection_s) << "}\n";
-  return j.str();
+  j.EndArray();
+  j.BeginObject("status_counts");
+  for (const auto& [name, n] : StatusCounts(run.results))
+    j.Integer(name, n);
+  j.EndObject();
+  j.BeginObject("timing_ms");
+  for (const auto& [name, stats] : StageTimes(run.results))
+    WriteStats(&j, name, stats, true);
+  j.EndObject();
+  j.Number("keyframes_s", run.keyframes_s);
+  j.Number("detection_s", run.detection_s);
+  j.EndObject();
+  return j.str() + "\n";
 }
 
 std::string LoopsText(const LoopsRun& run) {
@@ -214,7 +218,7 @@ std::string LoopsText(const LoopsRun& run) {
     s << ": " << m.correct << " correct, " << m.wrong << " wrong, precision "
       << Percent(m.precision) << ", recall " << Percent(m.recall) << " of " << m.revisit_keyframes
       << " revisiting keyframes\n";
-    const auto row = [&](const char* name, const eval::Stats& st, double unit, const char* u) {
+    const auto row = [&](const char* name, const SampleStats& st, double unit, const char* u) {
       s << "  " << name << " [" << u << "]: ";
       if (st.count == 0) {
         s << "n/a (no sample)\n";

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "furrow/core/format.hpp"
 #include "furrow/core/json.hpp"
 #include "furrow/eval/json.hpp"
 #include "furrow/eval/metrics.hpp"
@@ -14,13 +15,9 @@
 namespace furrow::report {
 namespace {
 
-std::string Num(double v) {
-  return JsonNumber(v);
-}
-
 /// A CSV number: shortest round-trip form, empty when not finite.
 std::string Csv(double v) {
-  return std::isfinite(v) ? JsonNumber(v) : std::string();
+  return std::isfinite(v) ? Shortest(v) : std::string();
 }
 
 std::string CsvText(const std::string& s) {
@@ -47,16 +44,52 @@ const slam::LedgerEntry* FindEntry(const RunInfo& info, std::size_t loop) {
   return nullptr;
 }
 
-std::string MetricsObject(const eval::LoopMetrics& m) {
-  std::ostringstream j;
-  j << "{\"detections\": " << m.detections << ", \"evaluated\": " << m.evaluated
-    << ", \"correct\": " << m.correct << ", \"wrong\": " << m.wrong
-    << ", \"precision\": " << (m.precision ? Num(*m.precision) : "null")
-    << ", \"recall\": " << (m.recall ? Num(*m.recall) : "null")
-    << ", \"revisit_keyframes\": " << m.revisit_keyframes
-    << ", \"recalled_keyframes\": " << m.recalled_keyframes << ", \"translation_error_m_median\": "
-    << (m.translation_error_m.count > 0 ? Num(m.translation_error_m.median) : "null") << "}";
-  return j.str();
+void WriteLoopMetrics(JsonWriter* json, const std::string& key, const eval::LoopMetrics& m) {
+  json->BeginObject(key, JsonWriter::Layout::kInline);
+  json->Integer("detections", m.detections);
+  json->Integer("evaluated", m.evaluated);
+  json->Integer("correct", m.correct);
+  json->Integer("wrong", m.wrong);
+  json->Number("precision", m.precision);
+  json->Number("recall", m.recall);
+  json->Integer("revisit_keyframes", m.revisit_keyframes);
+  json->Integer("recalled_keyframes", m.recalled_keyframes);
+  json->Number("translation_error_m_median",
+               m.translation_error_m.count > 0 ? std::optional<double>(m.translation_error_m.median)
+                                               : std::nullopt);
+  json->EndObject();
+}
+
+/// The ledger's loops that passed the geometric check, one per line.
+void WriteLedger(JsonWriter* json, const slam::Pipeline& pipeline, const RunInfo& info) {
+  json->BeginArray("ledger");
+  const std::vector<slam::LoopCandidate>& loops = pipeline.loops();
+  for (std::size_t i = 0; i < loops.size(); ++i) {
+    const slam::LoopCandidate& c = loops[i];
+    if (c.decision == slam::LoopDecision::kRejectedGeometry) continue;
+    const slam::LedgerEntry* e = FindEntry(info, i);
+    json->BeginObject("", JsonWriter::Layout::kInline);
+    json->Integer("query", c.result.query_id);
+    json->Integer("match", c.result.match_id);
+    json->Number("query_t_s", c.result.query_t_s);
+    json->Number("match_t_s", c.result.match_t_s);
+    json->String("decision", ToString(c.decision));
+    json->String("reason", c.reason);
+    json->String("verdict", e ? e->verdict : "unknown");
+    json->Number("ate_with", e ? std::optional<double>(e->ate_with) : std::nullopt);
+    json->Number("ate_without", e ? std::optional<double>(e->ate_without) : std::nullopt);
+    json->Number("correction_m", c.correction_m);
+    json->Number("correction_deg", c.correction_deg);
+    json->Number("chi2", c.chi2);
+    json->Integer("inliers", c.result.inliers);
+    if (e && e->check.evaluated) {
+      json->Bool("correct", e->check.correct);
+      json->Number("translation_error_m", e->check.translation_error_m);
+      json->Number("rotation_error_deg", e->check.rotation_error_deg);
+    }
+    json->EndObject();
+  }
+  json->EndArray();
 }
 
 }  // namespace
@@ -168,72 +201,56 @@ std::string LoopsCsv(const slam::Pipeline& pipeline, const RunInfo& info) {
 }
 
 std::string MetricsJson(const slam::Pipeline& pipeline, const RunInfo& info) {
-  std::ostringstream j;
   const std::optional<slam::RunEvaluation>& ev = info.evaluation;
-  j << "{\n  \"input\": " << JsonQuote(info.input) << ",\n  \"kind\": " << JsonQuote(info.kind)
-    << ",\n  \"frames\": " << info.frames << ",\n  \"frames_tracked\": " << TrackedFrames(pipeline)
-    << ",\n  \"frames_lost\": " << LostFrames(pipeline)
-    << ",\n  \"frames_unreadable\": " << info.unreadable
-    << ",\n  \"segments\": " << Segments(pipeline)
-    << ",\n  \"keyframes\": " << pipeline.keyframes().size()
-    << ",\n  \"length_m\": " << Num(LengthM(pipeline, info))
-    << ",\n  \"loops_enabled\": " << (pipeline.settings().pipeline.loops ? "true" : "false")
-    << ",\n  \"loop_candidates\": " << pipeline.loops().size()
-    << ",\n  \"loops_accepted\": " << AcceptedLoops(pipeline)
-    << ",\n  \"loops_rejected\": " << RejectedLoops(pipeline)
-    << ",\n  \"optimisations\": " << pipeline.optimisations()
-    << ",\n  \"alignment\": " << JsonQuote(info.alignment)
-    << ",\n  \"ground_truth_positions_only\": " << (info.gt_positions_only ? "true" : "false")
-    << ",\n  \"odometry\": "
-    << (ev ? eval::ToJson(ev->odometry, "trajectory_odometry.txt", 2) : "null")
-    << ",\n  \"loops\": " << (ev ? eval::ToJson(ev->loops, "trajectory_loops.txt", 2) : "null");
+  JsonWriter j;
+  j.BeginObject();
+  j.String("input", info.input);
+  j.String("kind", info.kind);
+  j.Integer("frames", static_cast<long long>(info.frames));
+  j.Integer("frames_tracked", static_cast<long long>(TrackedFrames(pipeline)));
+  j.Integer("frames_lost", static_cast<long long>(LostFrames(pipeline)));
+  j.Integer("frames_unreadable", static_cast<long long>(info.unreadable));
+  j.Integer("segments", Segments(pipeline));
+  j.Integer("keyframes", static_cast<long long>(pipeline.keyframes().size()));
+  j.Number("length_m", LengthM(pipeline, info));
+  j.Bool("loops_enabled", pipeline.settings().pipeline.loops);
+  j.Integer("loop_candidates", static_cast<long long>(pipeline.loops().size()));
+  j.Integer("loops_accepted", AcceptedLoops(pipeline));
+  j.Integer("loops_rejected", RejectedLoops(pipeline));
+  j.Integer("optimisations", pipeline.optimisations());
+  j.String("alignment", info.alignment);
+  j.Bool("ground_truth_positions_only", info.gt_positions_only);
+  // eval's objects as `furrow eval --json` writes them, indented by two spaces (their first line
+  // too, as metrics.json has always had it).
   if (ev) {
-    j << ",\n  \"loop_detection\": " << MetricsObject(ev->detected)
-      << ",\n  \"loop_accepted\": " << MetricsObject(ev->accepted);
+    j.Raw("odometry", eval::ToJson(ev->odometry, "trajectory_odometry.txt", 2));
+    j.Raw("loops", eval::ToJson(ev->loops, "trajectory_loops.txt", 2));
+    WriteLoopMetrics(&j, "loop_detection", ev->detected);
+    WriteLoopMetrics(&j, "loop_accepted", ev->accepted);
   } else {
-    j << ",\n  \"loop_detection\": null,\n  \"loop_accepted\": null";
+    for (const char* key : {"odometry", "loops", "loop_detection", "loop_accepted"})
+      j.Null(key);
   }
-  j << ",\n  \"ledger\": [";
-  const std::vector<slam::LoopCandidate>& loops = pipeline.loops();
-  bool first = true;
-  for (std::size_t i = 0; i < loops.size(); ++i) {
-    const slam::LoopCandidate& c = loops[i];
-    if (c.decision == slam::LoopDecision::kRejectedGeometry) continue;
-    const slam::LedgerEntry* e = FindEntry(info, i);
-    j << (first ? "\n" : ",\n") << "    {\"query\": " << c.result.query_id
-      << ", \"match\": " << c.result.match_id << ", \"query_t_s\": " << Num(c.result.query_t_s)
-      << ", \"match_t_s\": " << Num(c.result.match_t_s)
-      << ", \"decision\": " << JsonQuote(ToString(c.decision))
-      << ", \"reason\": " << JsonQuote(c.reason)
-      << ", \"verdict\": " << JsonQuote(e ? e->verdict : "unknown")
-      << ", \"ate_with\": " << (e ? Num(e->ate_with) : "null")
-      << ", \"ate_without\": " << (e ? Num(e->ate_without) : "null")
-      << ", \"correction_m\": " << Num(c.correction_m)
-      << ", \"correction_deg\": " << Num(c.correction_deg) << ", \"chi2\": " << Num(c.chi2)
-      << ", \"inliers\": " << c.result.inliers;
-    if (e && e->check.evaluated) {
-      j << ", \"correct\": " << (e->check.correct ? "true" : "false")
-        << ", \"translation_error_m\": " << Num(e->check.translation_error_m)
-        << ", \"rotation_error_deg\": " << Num(e->check.rotation_error_deg);
-    }
-    j << "}";
-    first = false;
-  }
-  j << (first ? "]" : "\n  ]") << ",\n  \"timing_ms\": {";
-  first = true;
+  WriteLedger(&j, pipeline, info);
+  j.BeginObject("timing_ms", JsonWriter::Layout::kInline);
   for (const StageStats& s : pipeline.timer().Stats()) {
-    j << (first ? "" : ", ") << JsonQuote(s.stage) << ": {\"count\": " << s.count
-      << ", \"median\": " << Num(s.median_ms) << ", \"p95\": " << Num(s.p95_ms)
-      << ", \"total\": " << Num(s.total_ms) << "}";
-    first = false;
+    j.BeginObject(s.stage);
+    j.Integer("count", static_cast<long long>(s.ms.count));
+    j.Number("median", s.ms.median);
+    j.Number("p95", s.ms.p95);
+    j.Number("total", s.ms.total);
+    j.EndObject();
   }
-  j << "},\n  \"wall_s\": " << Num(info.wall_s)
-    << ",\n  \"realtime_factor\": " << Num(RealtimeFactor(info))
-    << ",\n  \"peak_memory_mb\": " << Num(info.peak_memory_mb) << ",\n  \"warnings\": [";
-  for (std::size_t i = 0; i < info.warnings.size(); ++i)
-    j << (i ? ", " : "") << JsonQuote(info.warnings[i]);
-  j << "]\n}\n";
-  return j.str();
+  j.EndObject();
+  j.Number("wall_s", info.wall_s);
+  j.Number("realtime_factor", RealtimeFactor(info));
+  j.Number("peak_memory_mb", info.peak_memory_mb);
+  j.BeginArray("warnings", JsonWriter::Layout::kInline);
+  for (const std::string& w : info.warnings)
+    j.String("", w);
+  j.EndArray();
+  j.EndObject();
+  return j.str() + "\n";
 }
 
 std::string RunYaml(const RunInfo& info) {

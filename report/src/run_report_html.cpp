@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "furrow/core/format.hpp"
 #include "furrow/eval/alignment.hpp"
 #include "furrow/report/loops_report.hpp"
 #include "furrow/report/run_report.hpp"
@@ -19,11 +20,9 @@ namespace {
 
 constexpr double kPlotW = 760.0, kPlotH = 520.0, kMargin = 56.0;
 
-std::string Fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "&ndash;";
-  char b[48];
-  std::snprintf(b, sizeof(b), "%.*f", digits, v);
-  return b;
+/// A number on the page: `digits` decimals, a dash when not finite.
+std::string Cell(double v, int digits) {
+  return std::isfinite(v) ? Fixed(v, digits) : "&ndash;";
 }
 
 /// An SVG document for inline use in HTML: without its XML declaration.
@@ -280,7 +279,7 @@ std::string StatusHistogramSvg(const slam::Pipeline& pipeline) {
 void MetricsTable(std::ostringstream& h, const slam::RunEvaluation& e,
                   const std::string& alignment) {
   const auto row = [&](const char* name, double a, double b, int digits) {
-    h << "<tr><td>" << name << "</td><td>" << Fixed(a, digits) << "</td><td>" << Fixed(b, digits)
+    h << "<tr><td>" << name << "</td><td>" << Cell(a, digits) << "</td><td>" << Cell(b, digits)
       << "</td></tr>\n";
   };
   const eval::EvalResult& o = e.odometry;
@@ -323,13 +322,13 @@ void LedgerTable(std::ostringstream& h, const slam::Pipeline& pipeline, const Ru
     }
     const std::string verdict = e ? e->verdict : "unknown";
     h << "<tr class=\"" << ToString(c.decision) << "\"><td>" << c.result.query_id << "</td><td>"
-      << c.result.match_id << "</td><td>" << Fixed(c.result.query_t_s, 2) << "</td><td>"
-      << Fixed(c.result.match_t_s, 2) << "</td><td>" << ToString(c.decision)
+      << c.result.match_id << "</td><td>" << Cell(c.result.query_t_s, 2) << "</td><td>"
+      << Cell(c.result.match_t_s, 2) << "</td><td>" << ToString(c.decision)
       << "</td><td style=\"color:" << VerdictColour(verdict, true) << "\">" << verdict
-      << "</td><td>" << (e ? Fixed(e->ate_with, 4) : "&ndash;") << "</td><td>"
-      << (e ? Fixed(e->ate_without, 4) : "&ndash;") << "</td><td>" << Fixed(c.correction_m, 3)
-      << "</td><td>" << Fixed(c.chi2, 2) << "</td><td>" << c.result.inliers << "</td><td>"
-      << (e && e->check.evaluated ? Fixed(100.0 * e->check.translation_error_m, 2) : "&ndash;")
+      << "</td><td>" << (e ? Cell(e->ate_with, 4) : "&ndash;") << "</td><td>"
+      << (e ? Cell(e->ate_without, 4) : "&ndash;") << "</td><td>" << Cell(c.correction_m, 3)
+      << "</td><td>" << Cell(c.chi2, 2) << "</td><td>" << c.result.inliers << "</td><td>"
+      << (e && e->check.evaluated ? Cell(100.0 * e->check.translation_error_m, 2) : "&ndash;")
       << "</td><td>" << XmlEscape(c.reason) << "</td></tr>\n";
   }
   h << "</tbody></table>\n";
@@ -390,17 +389,17 @@ std::string ReportHtml(const slam::Pipeline& pipeline, const RunInfo& info) {
                      std::to_string(info.unreadable) + " unreadable)");
   fact("tracking segments", std::to_string(Segments(pipeline)));
   fact("keyframes", std::to_string(pipeline.keyframes().size()));
-  fact("distance", Fixed(LengthM(pipeline, info), 1) + " m");
+  fact("distance", Cell(LengthM(pipeline, info), 1) + " m");
   fact("loops", std::to_string(pipeline.loops().size()) + " verified candidates, " +
                     std::to_string(AcceptedLoops(pipeline)) + " accepted, " +
                     std::to_string(RejectedLoops(pipeline)) + " rejected");
   if (info.evaluation) {
-    fact("ATE RMSE", Fixed(info.evaluation->odometry.ate.rmse, 4) + " m odometry &rarr; " +
-                         Fixed(info.evaluation->loops.ate.rmse, 4) + " m with loops");
+    fact("ATE RMSE", Cell(info.evaluation->odometry.ate.rmse, 4) + " m odometry &rarr; " +
+                         Cell(info.evaluation->loops.ate.rmse, 4) + " m with loops");
   }
   if (info.evaluation) {
     const auto pct = [](const std::optional<double>& v) {
-      return v ? Fixed(100.0 * *v, 1) + " %" : std::string("n/a");
+      return v ? Cell(100.0 * *v, 1) + " %" : std::string("n/a");
     };
     const eval::LoopMetrics& d = info.evaluation->detected;
     const eval::LoopMetrics& a = info.evaluation->accepted;
@@ -416,8 +415,8 @@ std::string ReportHtml(const slam::Pipeline& pipeline, const RunInfo& info) {
   fact("vocabulary", info.vocabulary.empty() ? "none (loops off)"
                                              : XmlEscape(info.vocabulary) + " (checksum " +
                                                    info.vocabulary_checksum + ")");
-  fact("real-time factor", Fixed(RealtimeFactor(info), 2) + " (" + Fixed(info.wall_s, 1) +
-                               " s for " + Fixed(info.data_s, 1) + " s of data)");
+  fact("real-time factor", Cell(RealtimeFactor(info), 2) + " (" + Cell(info.wall_s, 1) + " s for " +
+                               Cell(info.data_s, 1) + " s of data)");
   h << "</tbody></table>\n";
   for (const std::string& w : info.warnings)
     h << "<p class=\"warning\">warning: " << XmlEscape(w) << "</p>\n";
@@ -453,9 +452,9 @@ std::string ReportHtml(const slam::Pipeline& pipeline, const RunInfo& info) {
   h << "<h2>Timings</h2>\n<table><thead><tr><th>stage</th><th>count</th><th>median "
        "[ms]</th><th>p95 [ms]</th><th>total [s]</th></tr></thead><tbody>\n";
   for (const StageStats& s : pipeline.timer().Stats()) {
-    h << "<tr><td>" << XmlEscape(s.stage) << "</td><td>" << s.count << "</td><td>"
-      << Fixed(s.median_ms, 2) << "</td><td>" << Fixed(s.p95_ms, 2) << "</td><td>"
-      << Fixed(s.total_ms / 1000.0, 2) << "</td></tr>\n";
+    h << "<tr><td>" << XmlEscape(s.stage) << "</td><td>" << s.ms.count << "</td><td>"
+      << Cell(s.ms.median, 2) << "</td><td>" << Cell(s.ms.p95, 2) << "</td><td>"
+      << Cell(s.ms.total / 1000.0, 2) << "</td></tr>\n";
   }
   h << "</tbody></table>\n<h2>Configuration (run.yaml)</h2>\n<pre>" << XmlEscape(RunYaml(info))
     << "</pre>\n<script>" << kScript << "</script>\n</body></html>\n";

@@ -1,25 +1,19 @@
 #include "furrow/report/svg.hpp"
 
-#include "furrow/eval/loop_metrics.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 
+#include "furrow/core/format.hpp"
+#include "furrow/core/statistics.hpp"
+
 namespace furrow::report {
 namespace {
 
-std::string General(double v, int precision) {
-  char buffer[48];
-  std::snprintf(buffer, sizeof(buffer), "%.*g", precision, v);
-  return buffer;
-}
-
+/// An SVG coordinate or length: one decimal.
 std::string Num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.1f", v);
-  return buffer;
+  return Fixed(v, 1);
 }
 
 std::string Attributes(const SvgStyle& style) {
@@ -71,9 +65,7 @@ View MakeView(const TrajectoryPlot& plot, double x0, double y0) {
 
 std::string TickLabel(double v, double step) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
-  char buffer[32];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, std::abs(v) < 0.5 * step ? 0.0 : v);
-  return buffer;
+  return Fixed(std::abs(v) < 0.5 * step ? 0.0 : v, decimals);
 }
 
 void DrawAxes(SvgWriter& svg, const View& view, const TrajectoryPlot& plot) {
@@ -328,17 +320,12 @@ void BoxPlot(SvgWriter& svg, double x, double y, double w, double h, const std::
   }
   std::vector<double> v = values;
   std::sort(v.begin(), v.end());
-  const eval::Stats s = eval::Summarise(v);
-  const auto quantile = [&](double p) {
-    const double rank = p * static_cast<double>(v.size() - 1);
-    const std::size_t lo = static_cast<std::size_t>(rank);
-    const std::size_t hi = std::min(v.size() - 1, lo + 1);
-    return v[lo] + (rank - static_cast<double>(lo)) * (v[hi] - v[lo]);
-  };
+  const SampleStats s = Summarise(v);
+  const double q1 = SortedPercentile(v, 25.0), q3 = SortedPercentile(v, 75.0);
   // The axis ends at the largest sample or, with far outliers (a wrong loop's metres beside
   // millimetres), at q3 + 3 IQR; samples beyond are drawn on the top edge and counted.
-  const double iqr = quantile(0.75) - quantile(0.25);
-  const double top = std::max(1e-12, std::min(v.back(), quantile(0.75) + 3.0 * iqr)) * 1.08;
+  const double iqr = q3 - q1;
+  const double top = std::max(1e-12, std::min(v.back(), q3 + 3.0 * iqr)) * 1.08;
   const auto py = [&](double value) { return y + h - std::min(value, top) / top * h; };
   const long above = std::count_if(v.begin(), v.end(), [&](double value) { return value > top; });
   if (above > 0) {
@@ -352,8 +339,7 @@ void BoxPlot(SvgWriter& svg, double x, double y, double w, double h, const std::
   }
   const double cx = x + w * 0.38, half = w * 0.16;
   svg.Line(cx, py(v.front()), cx, py(v.back()), {"#333", 1.0, "none", ""});
-  svg.Rect(cx - half, py(quantile(0.75)), 2 * half, py(quantile(0.25)) - py(quantile(0.75)),
-           {"#333", 1.0, "#cfe0ef", ""});
+  svg.Rect(cx - half, py(q3), 2 * half, py(q1) - py(q3), {"#333", 1.0, "#cfe0ef", ""});
   svg.Line(cx - half, py(s.median), cx + half, py(s.median), {"#c33", 2.0, "none", ""});
   for (double value : v)
     svg.Circle(x + w * 0.75, py(value), 1.6, {"none", 1.0, "#4a7ab0", ""});

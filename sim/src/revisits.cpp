@@ -1,16 +1,16 @@
 // Revisit counting on a ground-truth trajectory (declared in simulator.hpp).
 //
-// Poses are subsampled every ~0.5 s. A pair (a, b), a earlier, is a revisit when the two camera
-// centres are closer than the radius in the horizontal plane, more than min_gap_s apart, and
-// their horizontal viewing directions agree (or are opposite) within max_angle. Revisit pairs
-// that touch in the (a, b) grid (8-neighbourhood) form one event: a stretch of the path driven
-// again over one earlier stretch.
+// Poses are subsampled every ~0.5 s. A pair (a, b), a earlier, is a revisit when b revisits a the
+// same or the opposite way (furrow::ClassifyRevisit, distances in the horizontal plane). Revisit
+// pairs that touch in the (a, b) grid (8-neighbourhood) form one event: a stretch of the path
+// driven again over one earlier stretch.
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
 #include <vector>
 
+#include "furrow/core/revisit.hpp"
 #include "furrow/sim/simulator.hpp"
 
 namespace furrow::sim {
@@ -21,9 +21,9 @@ struct Event {
   int same = 0, opposite = 0;
 };
 
-/// Poses every ~0.5 s: horizontal position, horizontal viewing direction, time.
+/// Poses every ~0.5 s and their times.
 struct Samples {
-  std::vector<Eigen::Vector2d> pos, dir;
+  std::vector<Pose> T_w_c;
   std::vector<double> t;
 };
 
@@ -33,9 +33,7 @@ Samples Subsample(const Trajectory& T_w_c) {
   const std::size_t step =
       std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.5 / dt)));
   for (std::size_t i = 0; i < T_w_c.size(); i += step) {
-    const Pose& T = T_w_c[i].pose;
-    s.pos.push_back(T.translation().head<2>());
-    s.dir.push_back(T.rotation().col(2).head<2>().normalized());
+    s.T_w_c.push_back(T_w_c[i].pose);
     s.t.push_back(T_w_c[i].t_s);
   }
   return s;
@@ -73,14 +71,13 @@ RevisitStats CountRevisits(const Trajectory& T_w_c, double radius_m, double min_
   RevisitStats stats;
   if (T_w_c.size() < 2) return stats;
   const Samples s = Subsample(T_w_c);
-  const double cos_max = std::cos(max_angle_deg * 3.14159265358979323846 / 180.0);
-  const int n = static_cast<int>(s.pos.size());
+  const RevisitCriteria criteria{radius_m, min_gap_s, max_angle_deg, /*horizontal=*/true};
+  const int n = static_cast<int>(s.t.size());
   auto kind = [&](int a, int b) {
     if (a < 0 || b >= n || a >= b) return 0;
     const auto i = static_cast<std::size_t>(a), j = static_cast<std::size_t>(b);
-    if (s.t[j] - s.t[i] <= min_gap_s || (s.pos[i] - s.pos[j]).norm() >= radius_m) return 0;
-    const double c = s.dir[i].dot(s.dir[j]);
-    return c >= cos_max ? 1 : (c <= -cos_max ? -1 : 0);
+    const Revisit r = ClassifyRevisit(s.t[i], s.T_w_c[i], s.t[j], s.T_w_c[j], criteria);
+    return r == Revisit::kSameWay ? 1 : (r == Revisit::kOppositeWay ? -1 : 0);
   };
   std::set<std::pair<int, int>> seen;
   for (int b = 0; b < n; ++b) {

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <mutex>
 #include <thread>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/core/format.hpp"
 #include "path.hpp"
 #include "renderer.hpp"
 #include "world.hpp"
@@ -165,13 +165,13 @@ cv::Mat Simulator::TopDownMap() const {
 
 std::vector<std::pair<std::string, std::string>> Simulator::Parameters() const {
   const Impl& m = *impl_;
-  auto num = [](double v) {
-    char buf[32];
-    for (int precision = 6; precision <= 17; ++precision) {
-      std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
-      if (std::strtod(buf, nullptr) == v) break;
+  auto num = [](double v) {  // the fewest significant digits, at least 6, that read back as v
+    std::string text;
+    for (int digits = 6; digits <= 17; ++digits) {
+      text = General(v, digits);
+      if (std::strtod(text.c_str(), nullptr) == v) break;
     }
-    return std::string(buf);
+    return text;
   };
   const SimConfig& c = m.config;
   std::vector<std::pair<std::string, std::string>> p = {

@@ -2,22 +2,15 @@
 #include "furrow/slam/pipeline.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/core/format.hpp"
 #include "furrow/frontend/keyframe.hpp"
 #include "furrow/loop/detector.hpp"
 
 namespace furrow::slam {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 /// Inverse of a symmetric positive (semi-)definite information matrix; eigenvalues are floored
 /// at 1e-12 of the largest so that a rank-deficient one gives a large, finite covariance.
@@ -29,12 +22,6 @@ Matrix6d CovarianceOf(const Matrix6d& information) {
   for (int i = 0; i < 6; ++i)
     values(i) = 1.0 / std::max(values(i), floor);
   return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
-}
-
-std::string Fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof(buf), "%.*f", digits, v);
-  return buf;
 }
 
 /// Bitwise equality: "not moved by the loops" keeps odometry poses exact.
@@ -125,7 +112,7 @@ Pipeline::Pipeline(const StereoCamera& camera, const vocab::Vocabulary* vocabula
 Pipeline::~Pipeline() = default;
 
 const FrameRecord& Pipeline::Feed(const StereoFrame& frame) {
-  const auto start = Clock::now();
+  const Stopwatch watch;
   frontend::TrackResult r = odometry_->Track(frame);
   timer_.Add("extract_left", r.times.extract_left);
   timer_.Add("extract_right", r.times.extract_right);
@@ -150,7 +137,7 @@ const FrameRecord& Pipeline::Feed(const StereoFrame& frame) {
         keyframes_[static_cast<std::size_t>(current_keyframe_)].T_w_c_odometry.Inverse() * *r.T_w_c;
   }
   frames_.push_back(std::move(rec));
-  timer_.Add("frame", MsSince(start));
+  timer_.Add("frame", watch.ElapsedMs());
   return frames_.back();
 }
 
@@ -184,9 +171,9 @@ void Pipeline::AddKeyframe(frontend::TrackResult& r, std::size_t frame_index) {
                         EdgeKind::kOdometry);
   }
   if (!detector_) return;
-  const auto start = Clock::now();
+  const Stopwatch watch;
   loop::LoopResult result = detector_->Process(kf);
-  timer_.Add("loop_detection", MsSince(start));
+  timer_.Add("loop_detection", watch.ElapsedMs());
   detections_.push_back(result);
   if (result.status == loop::LoopStatus::kLoopDetected ||
       result.status == loop::LoopStatus::kNoGeometricalConsistency) {
@@ -236,9 +223,9 @@ void Pipeline::HandleLoop(const loop::LoopResult& result) {
 }
 
 void Pipeline::Optimise() {
-  const auto start = Clock::now();
+  const Stopwatch watch;
   last_summary_ = optimizer_->Optimize();
-  timer_.Add("backend", MsSince(start));
+  timer_.Add("backend", watch.ElapsedMs());
   ++optimisations_;
   solution_.clear();
   for (const auto& [id, node] : optimizer_->graph().nodes)

@@ -1,5 +1,5 @@
-// Tests for furrow::Percentile and furrow::StageTimer: known percentiles, stage order,
-// statistics, the text table and the RAII scope.
+// Tests for furrow::Stopwatch and furrow::StageTimer: elapsed time, stage order, statistics,
+// the text table and the RAII scope.
 #include "furrow/core/stopwatch.hpp"
 
 #include <gtest/gtest.h>
@@ -22,24 +22,15 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-TEST(Percentile, KnownValues) {
-  const std::vector<double> v = {5.0, 1.0, 4.0, 2.0, 3.0};  // unsorted on purpose
-  EXPECT_DOUBLE_EQ(Percentile(v, 0.0), 1.0);
-  EXPECT_DOUBLE_EQ(Percentile(v, 25.0), 2.0);
-  EXPECT_DOUBLE_EQ(Percentile(v, 50.0), 3.0);
-  EXPECT_DOUBLE_EQ(Percentile(v, 95.0), 4.8);  // rank 3.8: 4 + 0.8 * (5 - 4)
-  EXPECT_DOUBLE_EQ(Percentile(v, 100.0), 5.0);
-  EXPECT_DOUBLE_EQ(Percentile({1.0, 2.0, 3.0, 4.0}, 50.0), 2.5);
-  EXPECT_DOUBLE_EQ(Percentile({10.0, 20.0}, 10.0), 11.0);
-}
-
-TEST(Percentile, EdgeCases) {
-  EXPECT_EQ(Percentile({}, 50.0), 0.0);
-  EXPECT_EQ(Percentile({7.5}, 0.0), 7.5);
-  EXPECT_EQ(Percentile({7.5}, 95.0), 7.5);
-  EXPECT_EQ(Percentile({3.0, 1.0, 2.0}, -10.0), 1.0);  // clamped to [0, 100]
-  EXPECT_EQ(Percentile({3.0, 1.0, 2.0}, 250.0), 3.0);
-  EXPECT_EQ(Percentile({2.0, 2.0, 2.0}, 37.0), 2.0);
+TEST(Stopwatch, MeasuresAtLeastTheElapsedTimeAndRestarts) {
+  Stopwatch watch;
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const double ms = watch.ElapsedMs();
+  EXPECT_GE(ms, 20.0);
+  EXPECT_LT(ms, 10000.0);
+  EXPECT_NEAR(watch.ElapsedS(), watch.ElapsedMs() / 1000.0, 1e-3);
+  watch.Restart();
+  EXPECT_LT(watch.ElapsedMs(), ms);
 }
 
 TEST(StageTimer, EmptyTimerHasNoStatsAndAHeaderOnly) {
@@ -60,9 +51,9 @@ TEST(StageTimer, StatsInFirstSeenOrder) {
   EXPECT_EQ(stats[0].stage, "track");
   EXPECT_EQ(stats[1].stage, "extract");
   EXPECT_EQ(stats[2].stage, "backend");
-  EXPECT_EQ(stats[0].count, 2u);
-  EXPECT_EQ(stats[1].count, 2u);
-  EXPECT_EQ(stats[2].count, 1u);
+  EXPECT_EQ(stats[0].ms.count, 2u);
+  EXPECT_EQ(stats[1].ms.count, 2u);
+  EXPECT_EQ(stats[2].ms.count, 1u);
 }
 
 TEST(StageTimer, MeanMedianP95Total) {
@@ -74,17 +65,17 @@ TEST(StageTimer, MeanMedianP95Total) {
   ASSERT_EQ(stats.size(), 2u);
   const StageStats& s = stats[0];
   EXPECT_EQ(s.stage, "loop");
-  EXPECT_EQ(s.count, 20u);
-  EXPECT_DOUBLE_EQ(s.total_ms, 210.0);
-  EXPECT_DOUBLE_EQ(s.mean_ms, 10.5);
-  EXPECT_DOUBLE_EQ(s.median_ms, 10.5);
-  EXPECT_NEAR(s.p95_ms, 19.05, 1e-12);  // rank 0.95 * 19 = 18.05
+  EXPECT_EQ(s.ms.count, 20u);
+  EXPECT_DOUBLE_EQ(s.ms.total, 210.0);
+  EXPECT_DOUBLE_EQ(s.ms.mean, 10.5);
+  EXPECT_DOUBLE_EQ(s.ms.median, 10.5);
+  EXPECT_NEAR(s.ms.p95, 19.05, 1e-12);  // rank 0.95 * 19 = 18.05
   const StageStats& one = stats[1];
-  EXPECT_EQ(one.count, 1u);
-  EXPECT_DOUBLE_EQ(one.mean_ms, 42.0);
-  EXPECT_DOUBLE_EQ(one.median_ms, 42.0);
-  EXPECT_DOUBLE_EQ(one.p95_ms, 42.0);
-  EXPECT_DOUBLE_EQ(one.total_ms, 42.0);
+  EXPECT_EQ(one.ms.count, 1u);
+  EXPECT_DOUBLE_EQ(one.ms.mean, 42.0);
+  EXPECT_DOUBLE_EQ(one.ms.median, 42.0);
+  EXPECT_DOUBLE_EQ(one.ms.p95, 42.0);
+  EXPECT_DOUBLE_EQ(one.ms.total, 42.0);
 }
 
 TEST(StageTimer, SkewedSamplesSeparateMedianFromMean) {
@@ -92,9 +83,9 @@ TEST(StageTimer, SkewedSamplesSeparateMedianFromMean) {
   for (double ms : {1.0, 1.0, 1.0, 1.0, 96.0})
     timer.Add("io", ms);
   const StageStats s = timer.Stats().at(0);
-  EXPECT_DOUBLE_EQ(s.median_ms, 1.0);
-  EXPECT_DOUBLE_EQ(s.mean_ms, 20.0);
-  EXPECT_NEAR(s.p95_ms, 77.0, 1e-12);  // rank 3.8: 1 + 0.8 * 95
+  EXPECT_DOUBLE_EQ(s.ms.median, 1.0);
+  EXPECT_DOUBLE_EQ(s.ms.mean, 20.0);
+  EXPECT_NEAR(s.ms.p95, 77.0, 1e-12);  // rank 3.8: 1 + 0.8 * 95
 }
 
 TEST(StageTimer, TableHasHeaderAndOneLinePerStage) {
@@ -136,9 +127,9 @@ TEST(StageTimerScope, AddsOneSampleOfAtLeastTheElapsedTime) {
   const std::vector<StageStats> stats = timer.Stats();
   ASSERT_EQ(stats.size(), 1u);
   EXPECT_EQ(stats[0].stage, "sleep");
-  EXPECT_EQ(stats[0].count, 1u);
-  EXPECT_GE(stats[0].total_ms, 20.0);
-  EXPECT_LT(stats[0].total_ms, 10000.0);
+  EXPECT_EQ(stats[0].ms.count, 1u);
+  EXPECT_GE(stats[0].ms.total, 20.0);
+  EXPECT_LT(stats[0].ms.total, 10000.0);
 }
 
 TEST(StageTimerScope, RecordsWhenAnExceptionUnwinds) {
@@ -149,8 +140,8 @@ TEST(StageTimerScope, RecordsWhenAnExceptionUnwinds) {
   } catch (const std::runtime_error&) {
   }
   ASSERT_EQ(timer.Stats().size(), 1u);
-  EXPECT_EQ(timer.Stats()[0].count, 1u);
-  EXPECT_GE(timer.Stats()[0].total_ms, 0.0);
+  EXPECT_EQ(timer.Stats()[0].ms.count, 1u);
+  EXPECT_GE(timer.Stats()[0].ms.total, 0.0);
 }
 
 }  // namespace

@@ -99,18 +99,6 @@ TEST(CheckDetection, RotationErrorInDegrees) {
   EXPECT_NEAR(CheckDetection(q, m, true, tilted, {}).rotation_error_deg, 0.1 * 180.0 / M_PI, 1e-9);
 }
 
-TEST(Summarise, MedianMeanPercentilesMax) {
-  const Stats s = Summarise({4.0, 1.0, 3.0, 2.0});
-  EXPECT_EQ(s.count, 4);
-  EXPECT_DOUBLE_EQ(s.median, 2.5);
-  EXPECT_DOUBLE_EQ(s.mean, 2.5);
-  EXPECT_DOUBLE_EQ(s.p90, 3.7);  // rank 2.7 between 3 and 4
-  EXPECT_DOUBLE_EQ(s.max, 4.0);
-  const Stats empty = Summarise({});
-  EXPECT_EQ(empty.count, 0);
-  EXPECT_EQ(empty.median, 0.0);
-}
-
 TEST(EvaluateLoops, PrecisionRecallAndErrorsOnAnOutAndBackPath) {
   const std::vector<MetricsKeyframe> kfs = OutAndBack();
   // Keyframe 11 is at x = 10 (keyframe 10), 12 at x = 9 (keyframe 9), ...
@@ -135,7 +123,7 @@ TEST(EvaluateLoops, PrecisionRecallAndErrorsOnAnOutAndBackPath) {
   EXPECT_FALSE(m.checks[2].correct || m.checks[3].correct);
   EXPECT_NEAR(m.checks[0].translation_error_m, 0.05, 1e-12);
   EXPECT_NEAR(m.checks[1].rotation_error_deg, 2.0, 1e-9);
-  EXPECT_EQ(m.translation_error_m.count, 4);
+  EXPECT_EQ(m.translation_error_m.count, 4u);
   EXPECT_NEAR(m.translation_error_m.max, 2.0, 1e-12);
   EXPECT_NEAR(m.translation_error_m.median, 0.075, 1e-12);  // of 0, 0.05, 0.1, 2
   EXPECT_NEAR(m.gt_distance_m.max, 5.0, 1e-12);

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <iostream>
 
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/frontend/features.hpp"
 #include "furrow/loop/detector.hpp"
 #include "furrow/sim/simulator.hpp"
@@ -126,10 +126,9 @@ TEST(DetectorField, FindsCorrectLoopsOnlyAndBeatsTheFaithfulMode) {
   sim_config.threads = 2;
   sim_config.duration_s = 80.0;  // two headland revisits; the full 180 s takes minutes
   const sim::Simulator simulator(sim_config);
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch rendering;
   const std::vector<SimKeyframe> keyframes = RenderKeyframes(simulator);
-  const double render_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double render_s = rendering.ElapsedS();
   const sim::RevisitStats revisits = sim::CountRevisits(simulator.GroundTruth());
   std::cout << "[ loop field ] " << keyframes.size() << " keyframes of " << simulator.size()
             << " frames; " << revisits.events << " revisit stretches; rendering and features "

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
+#include "furrow/core/statistics.hpp"
 #include "furrow/sim/simulator.hpp"
 #include "sim_fixture.hpp"
 
@@ -15,22 +16,6 @@ namespace furrow::sim {
 namespace {
 
 constexpr int kR = 4;  // 9x9 windows
-
-struct Stats {
-  double median = 0, p95 = 0, max = 0;
-  std::size_t n = 0;
-};
-
-Stats Summarise(std::vector<double> e) {
-  Stats s;
-  s.n = e.size();
-  if (e.empty()) return s;
-  std::sort(e.begin(), e.end());
-  s.median = e[e.size() / 2];
-  s.p95 = e[std::min(e.size() - 1, e.size() * 95 / 100)];
-  s.max = e.back();
-  return s;
-}
 
 /// True when the depth in `box` has no step: inverse depth is affine in the pixel coordinates
 /// on a plane, so its second differences stay near zero on smooth surfaces.
@@ -134,8 +119,8 @@ std::vector<double> DisparityErrors(const SimFrame& f, const StereoCamera& cam,
   return errors;
 }
 
-void Print(const char* what, const Stats& s) {
-  std::cout << "[ sim ] " << what << ": " << s.n << " windows, |error| median " << s.median
+void Print(const char* what, const SampleStats& s) {
+  std::cout << "[ sim ] " << what << ": " << s.count << " windows, |error| median " << s.median
             << " px, p95 " << s.p95 << " px, max " << s.max << " px\n";
 }
 
@@ -146,9 +131,9 @@ TEST(Geometry, GroundDisparityMatchesDepth) {
     const auto e = DisparityErrors(sim.Render(i), sim.Camera(), 1, 2.0, 40.0, 9);
     errors.insert(errors.end(), e.begin(), e.end());
   }
-  const Stats s = Summarise(errors);
+  const SampleStats s = Summarise(errors);
   Print("ground disparity vs f*b/Z", s);
-  ASSERT_GT(s.n, 300u);
+  ASSERT_GT(s.count, 300u);
   EXPECT_LT(s.median, 0.15);
   EXPECT_LT(s.p95, 0.5);
 }
@@ -181,9 +166,9 @@ TEST(Geometry, ObjectDisparityMatchesDepth) {
     const auto e = DisparityErrors(f, sim.Camera(), 2, 1.0, 30.0, 2);
     errors.insert(errors.end(), e.begin(), e.end());
   }
-  const Stats s = Summarise(errors);
+  const SampleStats s = Summarise(errors);
   Print("object disparity vs f*b/Z", s);
-  ASSERT_GT(s.n, 40u);
+  ASSERT_GT(s.count, 40u);
   EXPECT_LT(s.median, 0.2);
   EXPECT_LT(s.p95, 0.5);
 }
@@ -284,15 +269,16 @@ TEST(Geometry, PointsReprojectWithGroundTruthToWhereTheyAreDrawn) {
       }
     }
   }
-  const Stats dz = Summarise(depth_errors), off = Summarise(offsets), ncc = Summarise(nccs);
+  const SampleStats dz = Summarise(depth_errors), off = Summarise(offsets), ncc = Summarise(nccs);
   std::cout << "[ sim ] reprojection i -> i+3: rendered depth at the projection vs predicted Z, "
-            << dz.n << " points, relative error median " << dz.median << ", p95 " << dz.p95 << "\n";
+            << dz.count << " points, relative error median " << dz.median << ", p95 " << dz.p95
+            << "\n";
   Print("reprojection i -> i+3, best warped-patch match offset", off);
   std::cout << "[ sim ] warped-patch NCC at the projection: median " << ncc.median << "\n";
-  ASSERT_GT(dz.n, 1000u);
+  ASSERT_GT(dz.count, 1000u);
   EXPECT_LT(dz.median, 1e-3);
   EXPECT_LT(dz.p95, 5e-3);
-  ASSERT_GT(off.n, 200u);
+  ASSERT_GT(off.count, 200u);
   EXPECT_LE(off.median, 0.25);
   EXPECT_LE(off.p95, 0.75);
   EXPECT_GT(ncc.median, 0.9);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "furrow/core/statistics.hpp"
+
 namespace furrow::vocab {
 namespace {
 
@@ -47,10 +49,10 @@ VocabularySummary Summarize(const Vocabulary& voc) {
     weights.push_back(voc.WordWeight(w));
     s.stopped_words += voc.WordWeight(w) == 0.0 ? 1 : 0;
   }
-  std::sort(weights.begin(), weights.end());
-  s.weight_min = weights.front();
-  s.weight_median = weights[weights.size() / 2];
-  s.weight_max = weights.back();
+  const SampleStats w = Summarise(weights);
+  s.weight_min = w.min;
+  s.weight_median = w.median;
+  s.weight_max = w.max;
   return s;
 }
 

@@ -5,7 +5,6 @@
 // stamps, a single pose) throws InputError naming the file; main prints it and exits 2.
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -14,6 +13,7 @@
 #include "commands/commands.hpp"
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 #include "furrow/eval/eval.hpp"
 #include "furrow/eval/json.hpp"
@@ -187,13 +187,15 @@ void PrintTable(const Input& ref, const std::vector<Row>& rows, double ms) {
               ms);
 }
 
+/// One object, or an array of them with several estimates.
 std::string JsonDocument(const std::vector<Row>& rows) {
   if (rows.size() == 1) return eval::ToJson(rows.front().result, rows.front().name) + "\n";
-  std::string json = "[\n";
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    json += eval::ToJson(rows[i].result, rows[i].name, 2) + (i + 1 < rows.size() ? ",\n" : "\n");
-  }
-  return json + "]\n";
+  JsonWriter json;
+  json.BeginArray();
+  for (const Row& row : rows)
+    eval::WriteJson(row.result, row.name, &json);
+  json.EndArray();
+  return json.str() + "\n";
 }
 
 std::string BaseName(const std::string& path) {
@@ -248,10 +250,9 @@ int RunEval(const EvalArgs& args) {
     const Input est = ReadInput(path, args, args.est_times);
     Row row{path, MakeConfig(args, ref, est), {}};
     CheckPairable(ref, est, row.config);
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch watch;
     row.result = eval::Evaluate(ref.trajectory, est.trajectory, row.config);
-    ms +=
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    ms += watch.ElapsedMs();
     CheckResult(row.result, ref, est, row.config);
     rows.push_back(std::move(row));
   }

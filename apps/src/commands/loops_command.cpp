@@ -5,7 +5,6 @@
 // loops.json, loops_map.svg and loops_errors.svg with -o DIR, prints a summary or --json.
 // `furrow loops verify LOG --query I --match J`: the geometric check of one pair of frames.
 // Bad input throws InputError; main prints one line and exits 2.
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +14,9 @@
 #include "furrow/config/config.hpp"
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/json.hpp"
+#include "furrow/core/progress.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/dataset.hpp"
 #include "furrow/loop/geometry.hpp"
 #include "furrow/report/loops_report.hpp"
@@ -25,7 +27,6 @@ namespace furrow::apps::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 struct CommonArgs {
   std::string log, gt, config, mode;
@@ -44,10 +45,6 @@ struct VerifyArgs {
   CommonArgs common;
   long long query = -1, match = -1;
 };
-
-double Since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
 
 /// The config file (or the defaults) with --mode applied.
 config::FurrowConfig LoadSettings(const CommonArgs& args) {
@@ -81,6 +78,25 @@ void WriteOutputs(const std::string& dir, const report::LoopsRun& run) {
   WriteFileAtomic(out / "loops_errors.svg", report::LoopsErrorsSvg(run));
 }
 
+/// The keyframes of the frontend's odometry, or every 0.5 m / 10 deg of ground truth, with a
+/// progress line; `seconds` is the wall time they took.
+std::vector<slam::KeyframeRecord> MakeKeyframes(const datasets::Dataset& dataset,
+                                                const std::vector<std::optional<Pose>>& gt,
+                                                const frontend::FrontendConfig& config,
+                                                bool from_gt, double* seconds) {
+  const Stopwatch watch;
+  std::vector<slam::KeyframeRecord> keyframes;
+  if (from_gt) {
+    ProgressLine progress("loops: features, keyframe", "keyframes");
+    keyframes = slam::GroundTruthKeyframes(dataset, gt, config, progress.Callback());
+  } else {
+    ProgressLine progress("loops: frontend, frame", "frames");
+    keyframes = slam::OdometryKeyframes(dataset, gt, config, progress.Callback());
+  }
+  *seconds = watch.ElapsedS();
+  return keyframes;
+}
+
 int RunLoops(const LoopsArgs& args) {
   const config::FurrowConfig c = LoadSettings(args.common);
   const std::string vocab_path = ResolveVocabulary(args.vocab);
@@ -97,20 +113,21 @@ int RunLoops(const LoopsArgs& args) {
                      "--keyframes-from-gt needs ground truth (give --gt FILE)");
   }
   const vocab::Vocabulary vocabulary = vocab::ReadVocabulary(vocab_path);
-  auto start = Clock::now();
   run.keyframe_source = args.keyframes_from_gt ? "ground truth every 0.5 m / 10 deg" : "frontend";
-  run.keyframes = args.keyframes_from_gt
-                      ? slam::GroundTruthKeyframes(*dataset, run.gt_frames, c.frontend)
-                      : slam::OdometryKeyframes(*dataset, run.gt_frames, c.frontend);
-  run.keyframes_s = Since(start);
+  run.keyframes =
+      MakeKeyframes(*dataset, run.gt_frames, c.frontend, args.keyframes_from_gt, &run.keyframes_s);
   if (run.keyframes.empty()) throw InputError(args.common.log, "", "gives no keyframe");
   const double span_s = run.keyframes.back().t_s - run.keyframes.front().t_s;
   const double rate = span_s > 0.0 ? static_cast<double>(run.keyframes.size()) / span_s : 10.0;
   const loop::LoopConfig loop_config = slam::EffectiveLoopConfig(c.loop, c.frontend, rate);
   run.mode = loop_config.mode;
-  start = Clock::now();
-  run.results = slam::DetectLoops(run.keyframes, vocabulary, dataset->Camera(), loop_config);
-  run.detection_s = Since(start);
+  const Stopwatch detection;
+  {
+    ProgressLine progress("loops: loop detection, keyframe", "keyframes");
+    run.results = slam::DetectLoops(run.keyframes, vocabulary, dataset->Camera(), loop_config,
+                                    progress.Callback());
+  }
+  run.detection_s = detection.ElapsedS();
   for (slam::KeyframeRecord& kf : run.keyframes)
     kf.features = {};
   eval::LoopMetricsConfig metrics;
@@ -156,30 +173,40 @@ void PrintVerifyJson(const VerifyReport& v) {
   const loop::GeometryDiagnostics& d = v.result.diag;
   const Eigen::Vector3d& t = v.result.T_m_q.translation();
   const Eigen::Quaterniond& q = v.result.T_m_q.quaternion();
-  const auto num = [](double x) { return report::JsonNumber(x); };
-  std::cout << "{\"query\": " << v.query << ", \"match\": " << v.match << ", \"status\": \""
-            << v.Status() << "\", \"failed_stage\": "
-            << (v.result.ok ? std::string("null")
-                            : "\"" + std::string(FailedStage(d, v.geometry)) + "\"")
-            << ", \"stereo_features_query\": " << v.features_query
-            << ", \"stereo_features_match\": " << v.features_match
-            << ", \"matches_left\": " << d.matches_left
-            << ", \"matches_right\": " << d.matches_right << ", \"four_way\": " << d.four_way
-            << ", \"in_band\": " << d.in_band << ", \"ransac_inliers\": " << d.ransac_inliers
-            << ", \"inliers\": " << d.inliers << ", \"rms_px\": " << num(d.rms_px);
+  JsonWriter json;
+  json.BeginObject("", JsonWriter::Layout::kInline);
+  json.Integer("query", v.query);
+  json.Integer("match", v.match);
+  json.String("status", v.Status());
+  if (v.result.ok) {
+    json.Null("failed_stage");
+  } else {
+    json.String("failed_stage", FailedStage(d, v.geometry));
+  }
+  json.Integer("stereo_features_query", static_cast<long long>(v.features_query));
+  json.Integer("stereo_features_match", static_cast<long long>(v.features_match));
+  json.Integer("matches_left", d.matches_left);
+  json.Integer("matches_right", d.matches_right);
+  json.Integer("four_way", d.four_way);
+  json.Integer("in_band", d.in_band);
+  json.Integer("ransac_inliers", d.ransac_inliers);
+  json.Integer("inliers", d.inliers);
+  json.Number("rms_px", d.rms_px);
   if (v.result.has_pose) {
-    std::cout << ", \"T_m_q\": {\"t\": [" << num(t.x()) << ", " << num(t.y()) << ", " << num(t.z())
-              << "], \"q\": [" << num(q.x()) << ", " << num(q.y()) << ", " << num(q.z()) << ", "
-              << num(q.w()) << "]}";
+    json.BeginObject("T_m_q");
+    json.NumberArray("t", {t.x(), t.y(), t.z()});
+    json.NumberArray("q", {q.x(), q.y(), q.z(), q.w()});
+    json.EndObject();
   }
   if (v.check) {
-    std::cout << ", \"gt_distance_m\": " << num(v.check->gt_distance_m);
+    json.Number("gt_distance_m", v.check->gt_distance_m);
     if (v.result.has_pose) {
-      std::cout << ", \"translation_error_m\": " << num(v.check->translation_error_m)
-                << ", \"rotation_error_deg\": " << num(v.check->rotation_error_deg);
+      json.Number("translation_error_m", v.check->translation_error_m);
+      json.Number("rotation_error_deg", v.check->rotation_error_deg);
     }
   }
-  std::cout << "}\n";
+  json.EndObject();
+  std::cout << json.str() << "\n";
 }
 
 void PrintVerifyText(const VerifyReport& v) {

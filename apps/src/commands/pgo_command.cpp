@@ -11,6 +11,7 @@
 #include "commands/commands.hpp"
 #include "furrow/backend/backend.hpp"
 #include "furrow/backend/g2o.hpp"
+#include "furrow/core/format.hpp"
 #include "furrow/core/json.hpp"
 
 namespace furrow::apps::cli {
@@ -45,63 +46,53 @@ backend::BackendConfig Config(const PgoArgs& args) {
   return config;
 }
 
-// A minimal JSON writer: one object, keys in insertion order.
-class JsonObject {
- public:
-  void Add(const std::string& key, const std::string& raw) {
-    text_ += (text_.empty() ? "{" : ", ") + Quote(key) + ": " + raw;
-  }
-  void AddString(const std::string& key, const std::string& value) { Add(key, Quote(value)); }
-  void AddNumber(const std::string& key, double value) { Add(key, Number(value)); }
-  std::string Close() const { return (text_.empty() ? "{" : text_) + "}"; }
-
-  static std::string Number(double v) { return JsonNumber(v); }
-  static std::string Quote(const std::string& s) { return JsonQuote(s); }
-
- private:
-  std::string text_;
-};
-
-std::string RejectedJson(const backend::Summary& summary, const PoseGraph& graph) {
-  std::string ids = "[", details = "[";
+// "rejected_loops": the edge ids; "rejections": edge, its vertices, chi2 and reason of each.
+void WriteRejected(const backend::Summary& summary, const PoseGraph& graph, JsonWriter* json) {
+  json->BeginArray("rejected_loops");
+  for (const backend::RejectedLoop& r : summary.rejected_loops)
+    json->Integer("", r.edge_id);
+  json->EndArray();
+  json->BeginArray("rejections");
   for (const backend::RejectedLoop& r : summary.rejected_loops) {
-    const bool first = ids.size() == 1;
-    ids += (first ? "" : ", ") + std::to_string(r.edge_id);
-    JsonObject o;
-    o.AddNumber("edge", static_cast<double>(r.edge_id));
+    json->BeginObject();
+    json->Number("edge", static_cast<double>(r.edge_id));
     for (const PoseGraphEdge& e : graph.edges) {
       if (e.id != r.edge_id) continue;
-      o.AddNumber("a", static_cast<double>(e.a));
-      o.AddNumber("b", static_cast<double>(e.b));
+      json->Number("a", static_cast<double>(e.a));
+      json->Number("b", static_cast<double>(e.b));
     }
-    o.AddNumber("chi2", r.chi2);
-    o.AddString("reason", r.reason);
-    details += (first ? "" : ", ") + o.Close();
+    json->Number("chi2", r.chi2);
+    json->String("reason", r.reason);
+    json->EndObject();
   }
-  return ids + "], \"rejections\": " + details + "]";
+  json->EndArray();
 }
 
+// One line; counts other than the rejected ids are written as doubles (JsonNumber), as this
+// output always has been.
 std::string Json(const PgoArgs& args, const PoseGraph& graph, const backend::Summary& s) {
-  JsonObject o;
-  o.AddString("input", args.input);
-  o.AddString("output", args.output);
-  o.AddNumber("vertices", static_cast<double>(graph.nodes.size()));
-  o.AddNumber("edges", static_cast<double>(graph.edges.size()));
-  o.Add("planar", graph.planar ? "true" : "false");
-  o.AddString("init", args.init);
-  o.AddString("robust", args.robust);
-  o.AddNumber("initial_cost", s.initial_cost);
-  o.AddNumber("initialised_cost", s.initialised_cost);
-  o.AddNumber("final_cost", s.final_cost);
-  o.AddNumber("iterations", s.iterations);
-  o.AddNumber("time_s", s.time_s);
-  o.AddNumber("init_time_s", s.init_time_s);
-  o.AddString("termination", s.termination);
-  o.Add("converged", s.converged ? "true" : "false");
-  o.AddNumber("repaired_information", s.repaired_information);
-  o.AddNumber("components", s.components);
-  o.Add("rejected_loops", RejectedJson(s, graph));
-  return o.Close();
+  JsonWriter o;
+  o.BeginObject("", JsonWriter::Layout::kInline);
+  o.String("input", args.input);
+  o.String("output", args.output);
+  o.Number("vertices", static_cast<double>(graph.nodes.size()));
+  o.Number("edges", static_cast<double>(graph.edges.size()));
+  o.Bool("planar", graph.planar);
+  o.String("init", args.init);
+  o.String("robust", args.robust);
+  o.Number("initial_cost", s.initial_cost);
+  o.Number("initialised_cost", s.initialised_cost);
+  o.Number("final_cost", s.final_cost);
+  o.Number("iterations", static_cast<double>(s.iterations));
+  o.Number("time_s", s.time_s);
+  o.Number("init_time_s", s.init_time_s);
+  o.String("termination", s.termination);
+  o.Bool("converged", s.converged);
+  o.Number("repaired_information", static_cast<double>(s.repaired_information));
+  o.Number("components", static_cast<double>(s.components));
+  WriteRejected(s, graph, &o);
+  o.EndObject();
+  return o.str();
 }
 
 void PrintText(const PgoArgs& args, const PoseGraph& graph, const backend::Summary& s) {
@@ -157,8 +148,8 @@ Runner AddPgoCommand(CLI::App& app) {
   sub->add_option("--loop-chi2", args->loop_chi2,
                   "gnc: threshold on a loop's squared whitened residual (default chi-square "
                   "99 %: " +
-                      JsonObject::Number(args->config.loop_chi2_3d) + " in 3D, " +
-                      JsonObject::Number(args->config.loop_chi2_2d) + " in 2D)")
+                      Shortest(args->config.loop_chi2_3d) + " in 3D, " +
+                      Shortest(args->config.loop_chi2_2d) + " in 2D)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--max-iterations", args->config.max_iterations,
                   "Levenberg-Marquardt iterations of the final solve at most")

@@ -5,9 +5,7 @@
 // Everything that can be checked before processing is (config, vocabulary, dataset); outputs
 // are written only at the end, each atomically, so bad input leaves DIR without partial files.
 #include <sys/resource.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +20,8 @@
 #include "furrow/config/config.hpp"
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/progress.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/dataset.hpp"
 #include "furrow/datasets/simulated_log.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
@@ -35,7 +35,6 @@ namespace furrow::apps::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 struct RunArgs {
   std::string log, out, config, vocab, gt, calib;
@@ -62,27 +61,14 @@ double PeakMemoryMb() {
 }
 
 /// One line rewritten in place on a terminal (stderr); silent when stderr is not one.
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) != 0) {}
-  void Step(std::size_t done, const slam::Pipeline& p) {
-    if (!tty_ || (done % 10 != 0 && done != total_)) return;
-    const double s = std::max(1e-9, std::chrono::duration<double>(Clock::now() - start_).count());
-    const double rate = static_cast<double>(done) / s;
-    std::fprintf(stderr,
-                 "\rrun: frame %zu/%zu, %.1f frames/s, %zu keyframes, %d loops, ETA %.0f s ", done,
-                 total_, rate, p.keyframes().size(), report::AcceptedLoops(p),
-                 static_cast<double>(total_ - done) / rate);
-  }
-  ~Progress() {
-    if (tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::size_t total_;
-  bool tty_;
-  Clock::time_point start_ = Clock::now();
-};
+/// The run's progress line after `done` of `total` frames, with the keyframes and loops so far.
+void ShowProgress(ProgressLine* line, std::size_t done, std::size_t total,
+                  const slam::Pipeline& p) {
+  if (!line->shown()) return;
+  line->Update(done, total,
+               ", " + std::to_string(p.keyframes().size()) + " keyframes, " +
+                   std::to_string(report::AcceptedLoops(p)) + " loops");
+}
 
 /// Everything needed before the first frame, checked up front.
 struct Prepared {
@@ -257,9 +243,9 @@ struct Outcome {
 };
 
 /// After the last frame: the final solve, the evaluation against ground truth, peak memory.
-void Conclude(Prepared& p, Clock::time_point start, Outcome* o) {
+void Conclude(Prepared& p, const Stopwatch& watch, Outcome* o) {
   o->pipeline->Finish();
-  o->info.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
+  o->info.wall_s = watch.ElapsedS();
   if (p.dataset->GroundTruth()) {
     o->info.ground_truth = *p.dataset->GroundTruth();
     eval::LoopMetricsConfig metrics;
@@ -275,16 +261,16 @@ void Conclude(Prepared& p, Clock::time_point start, Outcome* o) {
 Outcome Execute(const RunArgs& args, Prepared& p) {
   Outcome o;
   o.info = std::move(p.info);
-  const auto start = Clock::now();
+  const Stopwatch watch;
   o.pipeline = std::make_unique<slam::Pipeline>(
       p.dataset->Camera(), p.vocabulary ? &*p.vocabulary : nullptr, Settings(p.config));
   slam::Pipeline& pipeline = *o.pipeline;
   {
-    Progress progress(p.dataset->Size());
+    ProgressLine progress("run: frame", "frames");
     for (std::size_t i = 0; i < p.dataset->Size(); ++i) {
       StereoFrame frame;
       bool readable = true;
-      const auto read_start = Clock::now();
+      const Stopwatch read;
       try {
         frame = p.dataset->Frame(i);
       } catch (const InputError& e) {
@@ -295,18 +281,17 @@ Outcome Execute(const RunArgs& args, Prepared& p) {
         std::cerr << "run: warning: " << warning << "\n";
         o.info.warnings.push_back(warning);
       }
-      pipeline.timer().Add(
-          "read", std::chrono::duration<double, std::milli>(Clock::now() - read_start).count());
+      pipeline.timer().Add("read", read.ElapsedMs());
       if (readable) {
         pipeline.Feed(frame);
       } else {
         pipeline.FeedGap(i, p.dataset->Stamp(i));
         ++o.info.unreadable;
       }
-      progress.Step(i + 1, pipeline);
+      ShowProgress(&progress, i + 1, p.dataset->Size(), pipeline);
     }
   }
-  Conclude(p, start, &o);
+  Conclude(p, watch, &o);
   return o;
 }
 
@@ -400,22 +385,22 @@ int DemoCommand(const DemoArgs& args) {
     std::error_code ec;
     fs::remove(log.dir / "complete.yaml", ec);
     const vocab::Vocabulary vocabulary = vocab::ReadVocabulary(run.vocab);
-    const auto start = Clock::now();
+    const Stopwatch watch;
     o.pipeline = std::make_unique<slam::Pipeline>(simulator.Camera(), &vocabulary,
                                                   Settings(config::FurrowConfig{}));
     {
-      Progress progress(simulator.size());
+      ProgressLine progress("run: frame", "frames");
       datasets::WriteSimulatedLog(
           simulator, run.log, /*force=*/true,
           [&](const sim::SimFrame& f) { o.pipeline->Feed(f.stereo); },
-          [&](std::size_t done) { progress.Step(done, *o.pipeline); });
+          [&](std::size_t done) { ShowProgress(&progress, done, simulator.size(), *o.pipeline); });
     }
     WriteFileAtomic(log.dir / "complete.yaml", datasets::WorldYaml(simulator));
     std::printf("demo: simulated %zu stereo pairs of the field into %s (cached for next time)\n",
                 simulator.size(), run.log.c_str());
     Prepared p = Prepare(run);
     o.info = std::move(p.info);
-    Conclude(p, start, &o);
+    Conclude(p, watch, &o);
   }
   WriteOutputs(run.out, *o.pipeline, o.info);
   const slam::Pipeline& pipeline = *o.pipeline;

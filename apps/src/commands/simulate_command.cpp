@@ -4,22 +4,20 @@
 // section regenerates the images bit for bit) and map.png (the field from above, with the path).
 // Every file is written atomically. Bad arguments throw InputError, an unwritable folder
 // EnvironmentError; main prints the message and exits 2.
-#include <unistd.h>
-
-#include <chrono>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 
 #include "commands/commands.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/progress.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/simulated_log.hpp"
 #include "furrow/sim/simulator.hpp"
 
 namespace furrow::apps::cli {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct SimulateArgs {
   std::string out;
@@ -52,44 +50,24 @@ sim::SimConfig CheckedConfig(const SimulateArgs& args) {
   return c;
 }
 
-/// One line rewritten in place on a terminal (stderr); silent when stderr is not one.
-class Progress {
- public:
-  explicit Progress(std::size_t total) : total_(total), tty_(::isatty(STDERR_FILENO) != 0) {}
-  void Frame(std::size_t done) const {
-    if (!tty_) return;
-    const double rate = static_cast<double>(done) / Seconds();
-    std::fprintf(stderr, "\rsimulate: frame %zu/%zu, %.1f stereo pairs/s, ETA %.0f s   ", done,
-                 total_, rate, static_cast<double>(total_ - done) / rate);
-  }
-  void End() const {
-    if (tty_) std::fprintf(stderr, "\n");
-  }
-  double Seconds() const {
-    return std::max(1e-9, std::chrono::duration<double>(Clock::now() - start_).count());
-  }
-
- private:
-  std::size_t total_;
-  bool tty_;
-  Clock::time_point start_ = Clock::now();
-};
-
 int Run(const SimulateArgs& args) {
   const sim::SimConfig config = CheckedConfig(args);
   const sim::Simulator simulator(config);
-  Progress progress(simulator.size());
-  datasets::WriteSimulatedLog(simulator, args.out, args.force, {},
-                              [&progress](std::size_t done) { progress.Frame(done); });
-  progress.End();
+  const Stopwatch watch;
+  {
+    ProgressLine progress("simulate: frame", "stereo pairs");
+    datasets::WriteSimulatedLog(simulator, args.out, args.force, {},
+                                [&](std::size_t done) { progress.Update(done, simulator.size()); });
+  }
+  const double seconds = std::max(1e-9, watch.ElapsedS());
   const sim::RevisitStats revisits = sim::CountRevisits(simulator.GroundTruth());
   std::printf(
       "simulate: %zu stereo pairs %dx%d (%s, seed %llu) in %s, %.1f pairs/s; %d revisits "
       "(%d same direction, %d opposite)\n",
       simulator.size(), simulator.Camera().width, simulator.Camera().height, args.scenario.c_str(),
       static_cast<unsigned long long>(config.seed), args.out.c_str(),
-      static_cast<double>(simulator.size()) / progress.Seconds(), revisits.events,
-      revisits.same_direction, revisits.opposite_direction);
+      static_cast<double>(simulator.size()) / seconds, revisits.events, revisits.same_direction,
+      revisits.opposite_direction);
   return 0;
 }
 

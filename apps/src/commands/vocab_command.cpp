@@ -1,10 +1,7 @@
 // `furrow vocab train|convert|info`: train a vocabulary on ORB features of stereo logs or image
 // folders (left images), convert between ORB-SLAM text, DBoW2 YAML and furrow binary, and show
 // what a vocabulary holds and how a log's features use it. Progress goes to a terminal only.
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,6 +14,8 @@
 
 #include "commands/commands.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/progress.hpp"
+#include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/dataset.hpp"
 #include "furrow/frontend/features.hpp"
 #include "furrow/vocab/vocab.hpp"
@@ -26,7 +25,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using vocab::Descriptors;
-using Clock = std::chrono::steady_clock;
 
 /// Turns a gray image into descriptors.
 using Extractor = std::function<Descriptors(const cv::Mat& gray)>;
@@ -49,33 +47,6 @@ Extractor OrbExtractor(int max_features, const std::string& which) {
     return vocab::DescriptorsFromMat(frontend::ExtractOrb(gray, config).descriptors);
   };
 }
-
-double Seconds(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-/// One line rewritten in place on a terminal; nothing when stderr is not one.
-class Progress {
- public:
-  Progress() : tty_(::isatty(STDERR_FILENO) != 0), start_(Clock::now()) {}
-  void Count(const char* what, std::size_t done, std::size_t total) {
-    if (!tty_) return;
-    const double s = Seconds(start_), rate = s > 0 ? static_cast<double>(done) / s : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
-    std::fprintf(stderr, "\r%s %zu/%zu (%.1f/s, ETA %.0f s)   ", what, done, total, rate, eta);
-    if (done == total) std::fprintf(stderr, "\n");
-  }
-  void Line(const std::string& text) {
-    if (tty_) std::fprintf(stderr, "\r%s   ", text.c_str());
-  }
-  void End() {
-    if (tty_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  bool tty_;
-  Clock::time_point start_;
-};
 
 // --- inputs: furrow logs / datasets, or plain image folders ------------------------------------
 
@@ -143,7 +114,7 @@ class ExtractionJob {
         Descriptors d = extract_(gray);
         const std::lock_guard<std::mutex> lock(mutex_);
         out_[i] = std::move(d);
-        progress_.Count("extracting ORB features, image", ++done_, images_.size());
+        progress_.Update(++done_, images_.size());
       } catch (...) {
         Fail();
       }
@@ -173,7 +144,7 @@ class ExtractionJob {
   std::mutex mutex_;
   std::size_t next_ = 0, done_ = 0;
   std::exception_ptr error_;
-  Progress progress_;
+  ProgressLine progress_{"extracting ORB features, image", "images"};
 };
 
 /// Descriptors of up to max_images images spread evenly over all inputs, in input order.
@@ -207,6 +178,16 @@ struct TrainArgs {
   std::uint64_t seed = 1;
 };
 
+/// vocab::Train with the level reached on the progress line.
+vocab::Vocabulary TrainShowingLevels(const std::vector<Descriptors>& images,
+                                     const vocab::TrainingOptions& options, std::uint64_t seed) {
+  ProgressLine progress;
+  std::mt19937_64 rng(seed);
+  return vocab::Train(images, options, rng, [&](int done, int total) {
+    progress.Show("training: level " + std::to_string(done) + "/" + std::to_string(total) +
+                  " done");
+  });
+}
 
 int RunTrain(TrainArgs a) {
   a.training.weighting = ParseName("--weighting", "weighting", vocab::kWeightingNames, a.weighting);
@@ -216,26 +197,20 @@ int RunTrain(TrainArgs a) {
   const int threads = a.training.threads > 0
                           ? a.training.threads
                           : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
-  const auto t0 = Clock::now();
+  const Stopwatch extraction;
   const std::vector<Descriptors> images =
       Extract(a.inputs, a.max_images, OrbExtractor(a.max_features, a.extractor), threads);
   std::size_t features = 0;
   for (const Descriptors& d : images)
     features += d.size();
   std::printf("features     %zu ORB descriptors from %zu images (%.1f s)\n", features,
-              images.size(), Seconds(t0));
-  const auto t1 = Clock::now();
-  Progress progress;
-  std::mt19937_64 rng(a.seed);
-  const vocab::Vocabulary voc = vocab::Train(images, a.training, rng, [&](int done, int total) {
-    progress.Line("training: level " + std::to_string(done) + "/" + std::to_string(total) +
-                  " done");
-  });
-  progress.End();
+              images.size(), extraction.ElapsedS());
+  const Stopwatch training;
+  const vocab::Vocabulary voc = TrainShowingLevels(images, a.training, a.seed);
   vocab::WriteVocabulary(voc, a.output, format);
   std::printf("vocabulary   k %d, L %d, %zu words, %s, %s (trained in %.1f s)\n", voc.params().k,
               voc.params().L, voc.WordCount(), vocab::ToString(voc.params().weighting).c_str(),
-              vocab::ToString(voc.params().scoring).c_str(), Seconds(t1));
+              vocab::ToString(voc.params().scoring).c_str(), training.ElapsedS());
   std::printf("written      %s  checksum %s\n", a.output.c_str(),
               vocab::ChecksumHex(vocab::VocabularyChecksum(voc)).c_str());
   return 0;
@@ -257,13 +232,13 @@ vocab::VocabFormat FormatOf(const std::string& path, const std::string& option,
 int RunConvert(const ConvertArgs& a) {
   const vocab::VocabFormat from = FormatOf(a.input, "--from", a.from);
   const vocab::VocabFormat to = FormatOf(a.output, "--format", a.to);
-  const auto t0 = Clock::now();
+  const Stopwatch reading;
   const vocab::Vocabulary voc = vocab::ReadVocabulary(a.input, from);
-  const double read_s = Seconds(t0);
-  const auto t1 = Clock::now();
+  const double read_s = reading.ElapsedS();
+  const Stopwatch writing;
   vocab::WriteVocabulary(voc, a.output, to);
   std::printf("read %s (%zu words) in %.2f s; wrote %s in %.2f s; checksum %s\n", a.input.c_str(),
-              voc.WordCount(), read_s, a.output.c_str(), Seconds(t1),
+              voc.WordCount(), read_s, a.output.c_str(), writing.ElapsedS(),
               vocab::ChecksumHex(vocab::VocabularyChecksum(voc)).c_str());
   return 0;
 }

@@ -1,5 +1,6 @@
-// furrow::StageTimer: accumulates durations per named stage for timing tables (median, p95,
-// mean). Owned by whoever times (a pipeline, a benchmark); libraries never print the table.
+// Timing: furrow::Stopwatch measures one duration (steady clock); furrow::StageTimer accumulates
+// durations per named stage for timing tables (median, p95, mean). Owned by whoever times (a
+// pipeline, a benchmark); libraries never print the table.
 #pragma once
 
 #include <chrono>
@@ -7,15 +8,30 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/statistics.hpp"
+
 namespace furrow {
+
+/// Wall time since construction or the last Restart(), on the steady clock.
+class Stopwatch {
+ public:
+  Stopwatch() : start_(std::chrono::steady_clock::now()) {}
+  void Restart() { start_ = std::chrono::steady_clock::now(); }
+  double ElapsedMs() const { return Elapsed<std::milli>(); }
+  double ElapsedS() const { return Elapsed<std::ratio<1>>(); }
+
+ private:
+  template <class Unit>
+  double Elapsed() const {
+    return std::chrono::duration<double, Unit>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+  std::chrono::steady_clock::time_point start_;
+};
 
 struct StageStats {
   std::string stage;
-  std::size_t count = 0;
-  double mean_ms = 0.0;
-  double median_ms = 0.0;
-  double p95_ms = 0.0;
-  double total_ms = 0.0;
+  SampleStats ms;  ///< of the stage's samples, milliseconds
 };
 
 class StageTimer {
@@ -38,15 +54,12 @@ class StageTimer {
    private:
     StageTimer& timer_;
     std::string stage_;
-    std::chrono::steady_clock::time_point start_;
+    Stopwatch watch_;
   };
 
  private:
   std::vector<std::string> order_;
   std::map<std::string, std::vector<double>> samples_;
 };
-
-/// Percentile (0..100) with linear interpolation between closest ranks; 0 for an empty input.
-double Percentile(std::vector<double> values, double pct);
 
 }  // namespace furrow

@@ -6,12 +6,16 @@
 
 #include <string>
 
+#include "furrow/core/json.hpp"
 #include "furrow/eval/eval.hpp"
 
 namespace furrow::eval {
 
-/// One JSON object; `name` (e.g. the estimate's file) is written as key "estimate" when given.
-/// `indent` is the number of spaces the object's lines are indented by.
+/// One JSON object, one member per line; `name` (e.g. the estimate's file) is written as key
+/// "estimate" when given. `indent` is the number of spaces the object's lines are indented by.
 std::string ToJson(const EvalResult& result, const std::string& name = "", int indent = 0);
+
+/// The same object as the next value of `json` (an element of an array, or the document).
+void WriteJson(const EvalResult& result, const std::string& name, JsonWriter* json);
 
 }  // namespace furrow::eval

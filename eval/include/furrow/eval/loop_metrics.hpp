@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "furrow/core/pose.hpp"
+#include "furrow/core/statistics.hpp"
 
 namespace furrow::eval {
 
@@ -50,14 +51,6 @@ struct DetectionCheck {
   double rotation_error_deg = 0.0;   ///< angle of T_gt^-1 T_est
 };
 
-/// Summary of a sample; every field 0 when count is 0.
-struct Stats {
-  int count = 0;
-  double median = 0.0, mean = 0.0, p90 = 0.0, p95 = 0.0, max = 0.0;
-};
-/// Percentiles by linear interpolation between order statistics (numpy's default).
-Stats Summarise(std::vector<double> values);
-
 /// A revisit: a stretch of keyframes that drive over an older stretch of the path the same way
 /// (or the opposite way): consecutive ones are less than event_gap_s apart and revisit places of
 /// the older path less than max_reference_jump_s apart. A place covered several times before,
@@ -78,12 +71,12 @@ struct LoopMetrics {
   int correct = 0, wrong = 0;
   std::optional<double> precision;  ///< correct / evaluated; none without evaluated detections
   std::optional<double> recall;     ///< revisiting keyframes with a correct detection / all
-  int revisit_keyframes = 0;        ///< keyframes with an older one within gt_radius_m
+  int revisit_keyframes = 0;        ///< keyframes revisiting an older one (core/revisit.hpp)
   int recalled_keyframes = 0;
   std::vector<RevisitEvent> events;
   std::vector<DetectionCheck> checks;  ///< per detection, in input order
-  Stats distance_error_m, translation_error_m, rotation_error_deg;  ///< evaluated, with a pose
-  Stats gt_distance_m;  ///< of every evaluated detection
+  SampleStats distance_error_m, translation_error_m, rotation_error_deg;  ///< evaluated, with pose
+  SampleStats gt_distance_m;  ///< of every evaluated detection
 };
 
 /// Keyframes in time order; detections refer to their ids (unknown ids are not evaluated).

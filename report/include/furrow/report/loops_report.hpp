@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "furrow/core/statistics.hpp"
 #include "furrow/eval/loop_metrics.hpp"
 #include "furrow/loop/config.hpp"
 #include "furrow/loop/result.hpp"
@@ -36,7 +37,7 @@ void Evaluate(const eval::LoopMetricsConfig& config, LoopsRun* run);
 
 /// Per-stage timing over the keyframes: bow, query, retrieval, retrieval_total (the three),
 /// geometry (only where it ran). Name and stats.
-std::vector<std::pair<std::string, eval::Stats>> StageTimes(
+std::vector<std::pair<std::string, SampleStats>> StageTimes(
     const std::vector<loop::LoopResult>& results);
 /// (status name, count) in the enum's order, all eight.
 std::vector<std::pair<std::string, int>> StatusCounts(const std::vector<loop::LoopResult>& results);
@@ -48,8 +49,5 @@ std::string LoopsText(const LoopsRun& run);
 std::string LoopsMapSvg(const LoopsRun& run);
 /// Box plots of the distance, translation and rotation errors and of the ground-truth distance.
 std::string LoopsErrorsSvg(const LoopsRun& run);
-
-/// JSON number: %.6g, null when not finite or absent.
-std::string JsonNumber(std::optional<double> value);
 
 }  // namespace furrow::report

@@ -81,9 +81,9 @@ struct RevisitStats {
   int opposite_direction = 0;  ///< of which driven the opposite way
 };
 
-/// Revisits in a trajectory: pairs of poses closer than radius_m (horizontal), more than
-/// min_gap_s apart, with viewing directions within max_angle_deg of equal or opposite, grouped
-/// into connected stretches (a stretch covered k times before counts k times). Stretches
+/// Revisits in a trajectory: pairs of poses where the later revisits the earlier the same or the
+/// opposite way (furrow::ClassifyRevisit with these criteria, distance in the horizontal plane),
+/// grouped into connected stretches (a stretch covered k times before counts k times). Stretches
 /// shorter than 1 s are ignored.
 RevisitStats CountRevisits(const Trajectory& T_w_c, double radius_m = 2.0, double min_gap_s = 20.0,
                            double max_angle_deg = 30.0);

@@ -13,7 +13,7 @@ namespace furrow::vocab {
 
 struct VocabularySummary {
   std::map<int, std::size_t> words_by_depth;  ///< depth -> number of words (leaves)
-  double weight_min = 0.0, weight_median = 0.0, weight_max = 0.0;
+  double weight_min = 0.0, weight_median = 0.0, weight_max = 0.0;  ///< furrow::Summarise's
   std::size_t stopped_words = 0;  ///< words of weight 0 (ignored by Transform)
 };
 
