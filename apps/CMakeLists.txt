@@ -16,6 +16,10 @@ target_link_libraries(furrow PRIVATE furrow_config furrow_report furrow_slam fur
                                      furrow_frontend furrow_loop furrow_calibration
                                      CLI11::CLI11 opencv_features2d opencv_imgcodecs)
 furrow_target_settings(furrow)
+if(FURROW_PCH)  # CLI11 is header-only and the heaviest header of every command
+  target_precompile_headers(furrow PRIVATE <CLI/CLI.hpp> <opencv2/core.hpp> <Eigen/Core> <string>
+                            <vector> <iostream> <filesystem>)
+endif()
 # `furrow loops` and `furrow run` find the shipped vocabulary in the source tree unless --vocab
 # or $FURROW_VOCAB names another; `furrow demo` caches its simulated field in the build folder
 # unless --cache or $FURROW_CACHE.

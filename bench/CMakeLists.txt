@@ -11,7 +11,7 @@ add_executable(furrow_backend_bench furrow_backend_bench.cpp)
 target_link_libraries(furrow_backend_bench PRIVATE furrow_backend)
 furrow_target_settings(furrow_backend_bench)
 
-# furrow_vocab_bench: vocabulary load (text, binary), transform and query times (issue 6).
+# furrow_vocab_bench: vocabulary load (text, binary), transform and query times.
 add_executable(furrow_vocab_bench vocab_bench.cpp)
 target_link_libraries(furrow_vocab_bench PRIVATE furrow_vocab)
 furrow_target_settings(furrow_vocab_bench)
@@ -22,7 +22,7 @@ target_link_libraries(furrow_odometry_run PRIVATE furrow_frontend furrow_dataset
 furrow_target_settings(furrow_odometry_run)
 
 # furrow_frontend_bench [LEFT RIGHT] [--reps N]: ORB extraction, stereo matching and cv::ORB
-# timing per stage at 1024x544, 2000 features (issue 7).
+# timing per stage at 1024x544, 2000 features.
 add_executable(furrow_frontend_bench frontend_bench.cpp)
 target_link_libraries(furrow_frontend_bench PRIVATE furrow_frontend opencv_features2d
                                                     opencv_imgcodecs opencv_imgproc)
@@ -34,7 +34,7 @@ target_link_libraries(furrow_sim_bench PRIVATE furrow_sim)
 furrow_target_settings(furrow_sim_bench)
 
 # furrow_loop_bench [--vocab FILE] [--duration-s S] [--max-size N]: loop detector timing per
-# keyframe, one core: retrieval at database sizes up to 5000, the geometric check (issue 8).
+# keyframe, one core: retrieval at database sizes up to 5000, the geometric check.
 add_executable(furrow_loop_bench furrow_loop_bench.cpp)
 target_link_libraries(furrow_loop_bench PRIVATE furrow_loop furrow_sim)
 target_compile_definitions(furrow_loop_bench PRIVATE FURROW_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
@@ -42,7 +42,7 @@ furrow_target_settings(furrow_loop_bench)
 
 # furrow_bag_bench [--frames N] [--width W] [--height H] [--compression lz4|bz2|none] [--dir DIR]:
 # writes a ROS1 bag of stereo pairs, then times ReadBagInfo, OpenDataset and Frame(i) with the
-# peak resident memory of each step (streaming: the peak does not grow with the bag; issue 10).
+# peak resident memory of each step (streaming: the peak does not grow with the bag).
 if(FURROW_HAVE_ROSBAG)
   add_executable(furrow_bag_bench furrow_bag_bench.cpp)
   target_link_libraries(furrow_bag_bench PRIVATE furrow_datasets furrow_rosbag_deps opencv_core)

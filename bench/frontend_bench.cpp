@@ -1,4 +1,4 @@
-// furrow_frontend_bench: timing per frontend stage at 1024x544 with 2000 features (issue 7).
+// furrow_frontend_bench: timing per frontend stage at 1024x544 with 2000 features.
 // Stages: ORB extraction of one image; both images sequential and in parallel (two threads);
 // stereo matching; OpenCV's cv::ORB (ORB::create(2000), detectAndCompute) on the same image.
 // Targets, one core: extraction under 15 ms per image (the whole frame, with tracking, 40 ms).

@@ -25,8 +25,8 @@ namespace {
 struct Case {
   const char* file;
   double optimum;    // 1/2 sum of squared whitened residuals (shared/data/README.md)
-  double tolerance;  // issue 5's must-reach tolerance
-  double target_s;   // one-core target of issue 5 (0: none)
+  double tolerance;  // the tolerance the backend must reach
+  double target_s;   // one-core time target (0: none)
 };
 
 const Case kCases[] = {

@@ -1,4 +1,4 @@
-// furrow_loop_bench: timing of the loop detector per keyframe, one core (issue 8 targets:
+// furrow_loop_bench: timing of the loop detector per keyframe, one core (targets:
 // retrieval < 5 ms, geometric check < 10 ms).
 //   - keyframes: the simulator's field (scale 0.5, first --duration-s seconds, default 60),
 //     chosen every 0.5 m or 10 degrees of ground truth, frontend ORB + stereo matching;

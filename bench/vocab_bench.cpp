@@ -1,4 +1,4 @@
-// furrow_vocab_bench: figures for issue 6 on synthetic data, one core.
+// furrow_vocab_bench: figures on synthetic data, one core.
 //   - a full k = 10 tree of depth 5 (10^5 words) and 6 (10^6 words), node descriptors made by
 //     perturbing the parent's, so descriptors descend the way they do in a trained tree;
 //   - images of 2000 descriptors drawn three ways: uniform over the words, simulator-like, and

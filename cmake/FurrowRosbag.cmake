@@ -1,4 +1,4 @@
-# ROS1 bag support (apps/src/bag/): Debian 12's rosbag_storage and the message headers.
+# ROS1 bag support (datasets/src/bag/): Debian 12's rosbag_storage and the message headers.
 # Sets FURROW_HAVE_ROSBAG and, when ON, the interface target furrow_rosbag_deps.
 # Packages: librosbag-storage-dev libroslz4-dev libsensor-msgs-dev libgeometry-msgs-dev
 # libnav-msgs-dev libbz2-dev (./furrow.sh installs them). -DFURROW_WITH_ROSBAG=OFF builds without.

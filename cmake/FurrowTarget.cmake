@@ -14,6 +14,26 @@ function(furrow_target_settings target)
   endif()
 endfunction()
 
+# Precompiled headers: the third-party headers every test parses (GoogleTest, Eigen, OpenCV core)
+# are compiled once into furrow_test_pch and reused by every test executable; the executable has
+# its own (CLI11). They change no code, only how often the compiler parses those headers: most
+# of the build time of the tests and the commands. -DFURROW_PCH=OFF builds without.
+option(FURROW_PCH "Precompile third-party headers of the tests and the furrow executable" ON)
+function(furrow_test_pch target)
+  if(NOT FURROW_PCH)
+    return()
+  endif()
+  if(NOT TARGET furrow_test_pch)
+    add_library(furrow_test_pch STATIC ${PROJECT_SOURCE_DIR}/tests/support/pch.cpp)
+    target_link_libraries(furrow_test_pch PRIVATE GTest::gtest Eigen3::Eigen opencv_core)
+    furrow_target_settings(furrow_test_pch)
+    target_precompile_headers(furrow_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core>
+                              <Eigen/Geometry> <opencv2/core.hpp> <string> <vector> <map>
+                              <memory> <optional> <functional> <random> <filesystem>)
+  endif()
+  target_precompile_headers(${target} REUSE_FROM furrow_test_pch)
+endfunction()
+
 # furrow_library(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...): one CMake library per module,
 # headers in <module>/include/furrow/<module>/.
 function(furrow_library name)
@@ -24,15 +44,22 @@ function(furrow_library name)
   furrow_target_settings(${name})
 endfunction()
 
-# furrow_test(<name> SOURCES ... DEPS ... [LABEL unit|e2e]): a GTest executable discovered by
-# CTest. Tests run from the repository root so that ../shared/data resolves as the project's docs
-# say. LABEL defaults to `unit`; the sanitizer pass of `./furrow.sh test` runs the `unit` label,
-# so long end-to-end tests (rendering, whole runs) are labelled `e2e`; a sanitizer build does not
-# build them by default and registers none of their tests.
+# furrow_test(<name> SOURCES ... DEPS ... [LABEL unit|e2e] [PROCESSORS n] [ONE_PROCESS]): a GTest
+# executable whose tests CTest discovers, each run in a process of its own (ONE_PROCESS: one CTest
+# test runs the whole executable, for tests that share a fixture too expensive to build per
+# test). Tests run from the repository root so that ../shared/data resolves as the project's docs
+# say. LABEL defaults to `unit`; the sanitizer pass of `./furrow.sh test` runs the
+# `unit` label, so long end-to-end tests (rendering, whole runs) are labelled `e2e`; a sanitizer
+# build does not build them by default and registers none of their tests. PROCESSORS (default 1)
+# is the number of threads each test of the executable keeps busy (the renderer, the ledger), so
+# that `ctest -j N` never runs more threads than N.
 function(furrow_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "ONE_PROCESS" "LABEL;PROCESSORS" "SOURCES;DEPS" ${ARGN})
   if(NOT ARG_LABEL)
     set(ARG_LABEL unit)
+  endif()
+  if(NOT ARG_PROCESSORS)
+    set(ARG_PROCESSORS 1)
   endif()
   set(skip_e2e FALSE)
   if(FURROW_SANITIZE AND ARG_LABEL STREQUAL "e2e")
@@ -44,11 +71,19 @@ function(furrow_test name)
     add_executable(${name} ${ARG_SOURCES})
   endif()
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
   furrow_target_settings(${name})
+  furrow_test_pch(${name})
   if(skip_e2e)
     return()
   endif()
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
-                       PROPERTIES LABELS ${ARG_LABEL}
-                                  ENVIRONMENT "FURROW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  set(props LABELS ${ARG_LABEL} PROCESSORS ${ARG_PROCESSORS}
+            ENVIRONMENT "FURROW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  if(ARG_ONE_PROCESS)  # the tests share an expensive fixture: one CTest test runs them all
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES ${props})
+  else()
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 120
+                         PROPERTIES ${props})
+  endif()
 endfunction()

@@ -1,4 +1,4 @@
-# furrow_eval: trajectory evaluation (issue 3). Association, alignment, ATE, RPE, KITTI drift and
+# furrow_eval: trajectory evaluation. Association, alignment, ATE, RPE, KITTI drift and
 # their JSON form; no file reading and no OpenCV (ARCHITECTURE.md).
 furrow_library(furrow_eval
   SOURCES

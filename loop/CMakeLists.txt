@@ -1,4 +1,4 @@
-# furrow_loop: the stereo loop detector (issue #8). Retrieval stages on the vocab database, the
+# furrow_loop: the stereo loop detector. Retrieval stages on the vocab database, the
 # 4-way stereo geometric check with RANSAC PnP; the frontend's feature types and refinement.
 furrow_library(furrow_loop
   SOURCES

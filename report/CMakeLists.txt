@@ -4,4 +4,4 @@
 furrow_library(furrow_report
   SOURCES src/svg.cpp src/run_report.cpp src/run_report_html.cpp src/loops_report.cpp
           src/loops_plots.cpp
-  PUBLIC_DEPS furrow_core furrow_slam furrow_eval furrow_datasets)
+  PUBLIC_DEPS furrow_core furrow_slam furrow_eval)

@@ -1,4 +1,4 @@
-# furrow_sim: synthetic stereo field (issue 4).
+# furrow_sim: synthetic stereo field with exact ground truth.
 furrow_library(furrow_sim
   SOURCES src/simulator.cpp src/noise.cpp src/primitives.cpp src/ground.cpp src/shading.cpp
           src/shadow_map.cpp src/world_build.cpp src/world_surroundings.cpp src/world_info.cpp

@@ -1,4 +1,4 @@
-# furrow_vocab: bag of binary words (vocabulary, training, database, files). Issue #6.
+# furrow_vocab: bag of binary words (vocabulary, training, database, files).
 furrow_library(furrow_vocab
   SOURCES
     src/descriptor.cpp

@@ -1,4 +1,4 @@
-// Writing a simulated field as a furrow log (sim_log.hpp).
+// Writing a simulated field as a furrow log (simulated_log.hpp).
 #include "furrow/datasets/simulated_log.hpp"
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // keyframes.csv, loops.csv, metrics.json, run.yaml and the final graph of `furrow run`
-// (run_outputs.hpp).
+// (run_report.hpp).
 #include "furrow/report/run_report.hpp"
 
 #include <cmath>

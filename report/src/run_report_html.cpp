@@ -1,4 +1,4 @@
-// report.html of `furrow run` (run_outputs.hpp): one self-contained page. Sections: summary and
+// report.html of `furrow run` (run_report.hpp): one self-contained page. Sections: summary and
 // metrics side by side; trajectories from above (ground truth, odometry, loop-corrected) with the
 // loops as links coloured by verdict; translation error over time; the loop ledger (a table
 // sorted by clicking a header); box plots of the loops' errors; the detector's status
@@ -196,7 +196,12 @@ std::string ErrorOverTimeSvg(const slam::RunEvaluation& e) {
       e_hi = std::max(e_hi, s.trans_m);
     }
   }
-  if (t_hi <= t_lo) t_hi = t_lo + 1.0;
+  if (t_hi < t_lo) {  // no error samples (ground truth matched no pose): an empty panel
+    t_lo = 0.0;
+    t_hi = 1.0;
+  } else if (t_hi == t_lo) {
+    t_hi = t_lo + 1.0;
+  }
   const auto px = [&](double t, double err) {
     return Eigen::Vector2d(x0 + (t - t_lo) / (t_hi - t_lo) * (x1 - x0),
                            y1 - err / e_hi * (y1 - y0));

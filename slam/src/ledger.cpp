@@ -1,4 +1,4 @@
-// A run against ground truth: both trajectories, the per-loop ledger (run_evaluation.hpp).
+// A run against ground truth: both trajectories, the per-loop ledger (ledger.hpp).
 #include "furrow/slam/ledger.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-# Checks a furrow run metrics.json: valid JSON with the keys issue 9 names.
+# Checks a furrow run metrics.json: valid JSON with the keys README.md documents.
 #   cmake -DMETRICS=file [-DMIN_LEDGER=n] -P check_metrics.cmake
 file(READ "${METRICS}" json)
 foreach(key frames keyframes length_m loops_accepted loops_rejected odometry loops ledger

@@ -1,4 +1,4 @@
-# Process tests of `furrow eval` (issue 3). Included from tests/cli/CMakeLists.txt, which defines
+# Process tests of `furrow eval`. Included from tests/cli/CMakeLists.txt, which defines
 # furrow_cli_test and SHARED_DATA. Fixtures are the eval_* files beside this one.
 set(EVAL_FIXTURES tests/cli)
 set(KITTI00 ${SHARED_DATA}/trajectories/kitti00)

@@ -1,4 +1,4 @@
-# Process tests of `furrow loops` (issue 8). Included from tests/cli/CMakeLists.txt, which defines
+# Process tests of `furrow loops`. Included from tests/cli/CMakeLists.txt, which defines
 # furrow_cli_test. Two simulated logs are made by CTest fixtures: a tiny one (1 s, scale 0.25,
 # fast, label unit) for the argument checks, and 60 s of the field at scale 0.5 (its north
 # headland is driven again from ~45 s; label e2e, ~40 s to render) for the detections.
@@ -12,8 +12,9 @@ set_tests_properties(cli.loops_make_tiny_log PROPERTIES LABELS unit FIXTURES_SET
 add_test(NAME cli.loops_make_field_log
          COMMAND $<TARGET_FILE:furrow> simulate -o ${LOOPS_FIELD} --scale 0.5 --duration-s 60
                  --force)
+# furrow simulate renders on every hardware thread (2 on CI): PROCESSORS 2.
 set_tests_properties(cli.loops_make_field_log PROPERTIES LABELS e2e FIXTURES_SETUP loops_field
-                                                         TIMEOUT 300)
+                                                         TIMEOUT 300 PROCESSORS 2)
 
 # Bad input: one line on stderr, exit 2.
 furrow_cli_test(loops_missing_log 2 ARGS loops /nonexistent/furrow-log
@@ -29,12 +30,10 @@ furrow_cli_test(loops_verify_out_of_range 2 ARGS loops verify ${LOOPS_TINY} --qu
   --match 10 ERR "--match: frame 10 is out of range: the log has 10 frames" ERR_LINES 1)
 furrow_cli_test(loops_verify_missing_log 2 ARGS loops verify /nonexistent/furrow-log --query 0
   --match 1 ERR "/nonexistent/furrow-log" ERR_LINES 1)
-add_test(NAME cli.loops_env_vocab_missing
-         COMMAND ${CMAKE_COMMAND}
-                 "-DCMD=${CMAKE_COMMAND}|-E|env|FURROW_VOCAB=/nonexistent/env.fvoc|$<TARGET_FILE:furrow>|loops|${LOOPS_TINY}"
-                 -DEXPECT_CODE=2 "-DEXPECT_ERR=/nonexistent/env.fvoc: vocabulary not found ..FURROW_VOCAB"
-                 -DEXPECT_ERR_LINES=1 -P ${FURROW_CHECK})
-set_tests_properties(cli.loops_env_vocab_missing PROPERTIES LABELS unit)
+furrow_cli_test(loops_env_vocab_missing 2 RAW
+  ARGS ${CMAKE_COMMAND} -E env FURROW_VOCAB=/nonexistent/env.fvoc $<TARGET_FILE:furrow> loops
+       ${LOOPS_TINY}
+  ERR "/nonexistent/env.fvoc: vocabulary not found ..FURROW_VOCAB" ERR_LINES 1)
 
 # A tiny log runs end to end (no revisit: no detection) and one pair is explained.
 furrow_cli_test(loops_tiny_json 0 ARGS loops ${LOOPS_TINY} --json

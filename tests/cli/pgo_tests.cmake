@@ -1,4 +1,4 @@
-# Process tests of `furrow pgo` (issue 5). Included from tests/cli/CMakeLists.txt, which defines
+# Process tests of `furrow pgo`. Included from tests/cli/CMakeLists.txt, which defines
 # furrow_cli_test and SHARED_DATA. Fixtures are the pgo_* files beside this one.
 set(POSE_GRAPHS ${SHARED_DATA}/pose_graphs)
 

@@ -1,4 +1,4 @@
-# Process tests of `furrow run` and `furrow demo` (issue 9). Included from tests/cli/CMakeLists.txt
+# Process tests of `furrow run` and `furrow demo`. Included from tests/cli/CMakeLists.txt
 # after loops_tests.cmake, whose fixtures simulate the logs: the tiny one (1 s, label unit) for
 # arguments, bad input and targets, the 60 s field (label e2e) for a real run and its report in
 # headless Chromium. Two broken copies of the tiny log are made by a fixture of their own.
@@ -122,7 +122,7 @@ furrow_cli_test(run_kitti_every_frame 0 ARGS eval ${RUN_OUT}/kitti/trajectory_od
   ${RUN_OUT}/kitti/trajectory_loops.kitti --json OUT "\"matched\": 10,")
 set_tests_properties(cli.run_kitti_every_frame PROPERTIES FIXTURES_REQUIRED run_kitti_out)
 
-# metrics.json is valid JSON with every key issue 9 names (the tiny run and the field run).
+# metrics.json is valid JSON with every key it documents (the tiny run and the field run).
 add_test(NAME cli.run_tiny_metrics
          COMMAND ${CMAKE_COMMAND} -DMETRICS=${RUN_OUT}/tiny/metrics.json
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_metrics.cmake)

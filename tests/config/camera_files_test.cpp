@@ -11,7 +11,7 @@
 #include <string>
 
 #include "furrow/core/errors.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace furrow::config {
 namespace {

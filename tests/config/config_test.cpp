@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "furrow/core/errors.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace furrow::config {
 namespace {

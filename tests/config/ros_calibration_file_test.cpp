@@ -6,7 +6,7 @@
 
 #include "furrow/config/camera_files.hpp"
 #include "furrow/core/errors.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace furrow::config {
 namespace {

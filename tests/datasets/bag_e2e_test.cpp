@@ -1,4 +1,4 @@
-// The whole pipeline on a ROS1 bag (issue 10): the simulated field written once as a bag (lz4,
+// The whole pipeline on a ROS1 bag: the simulated field written once as a bag (lz4,
 // mono8 stereo, CameraInfo, PoseStamped ground truth, one right image without a partner) and
 // once as a furrow log; `furrow run`'s pipeline over both must give identical trajectories.
 #include <gtest/gtest.h>
@@ -54,6 +54,7 @@ TEST(BagPipeline, ABagAndTheSameFramesAsAFurrowLogGiveIdenticalTrajectories) {
   sim::SimConfig config;
   config.scale = 0.5;
   config.duration_s = 45.0;
+  config.threads = 1;  // one core per test: ctest -j runs the tests side by side
   const sim::Simulator simulator(config);
   TempDir dir;
   const fs::path log = dir.path() / "log";

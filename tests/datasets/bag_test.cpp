@@ -1,4 +1,4 @@
-// ROS1 bags (issue 10): small bags written here with the rosbag API, read back as a Dataset
+// ROS1 bags: small bags written here with the rosbag API, read back as a Dataset
 // (pairing, unpaired images, encodings, compression, calibration, ground truth), and the damaged
 // and wrong cases; `bag info` and pose topics on the real evo example bag.
 #include <gtest/gtest.h>

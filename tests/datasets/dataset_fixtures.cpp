@@ -13,20 +13,6 @@
 
 namespace furrow::datasets::testing {
 
-TempDir::TempDir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::string name = std::string(info->test_suite_name()) + "_" + info->name();
-  path_ = fs::temp_directory_path() /
-          ("furrow_apps_" + name + "_" + std::to_string(static_cast<long>(::getpid())));
-  fs::remove_all(path_);
-  fs::create_directories(path_);
-}
-
-TempDir::~TempDir() {
-  std::error_code ec;
-  fs::remove_all(path_, ec);
-}
-
 void WriteText(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream out(path);
@@ -55,14 +41,7 @@ std::string IndexName(int i) {
 }
 
 StereoCamera TestCamera(const cv::Size& size) {
-  StereoCamera camera;
-  camera.fx = camera.fy = 50.0;
-  camera.cx = 0.5 * size.width;
-  camera.cy = 0.5 * size.height;
-  camera.baseline_m = 0.1;
-  camera.width = size.width;
-  camera.height = size.height;
-  return camera;
+  return furrow::testing::TestCamera(size.width, size.height, 50.0, 0.1);
 }
 
 Trajectory TestTrajectory(int n, double t0, double dt) {

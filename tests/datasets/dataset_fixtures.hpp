@@ -14,24 +14,14 @@
 
 #include "furrow/core/frame.hpp"
 #include "furrow/core/stereo_camera.hpp"
+#include "support/temp_dir.hpp"
+#include "support/test_camera.hpp"
 
 namespace furrow::datasets::testing {
 
 namespace fs = std::filesystem;
 
-/// A fresh folder named after the running test, removed at the end.
-class TempDir {
- public:
-  TempDir();
-  ~TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const fs::path& path() const { return path_; }
-  std::string operator/(const std::string& relative) const { return path_ / relative; }
-
- private:
-  fs::path path_;
-};
+using furrow::testing::TempDir;
 
 /// Writes a text file, creating its folder.
 void WriteText(const fs::path& path, const std::string& text);
@@ -43,6 +33,7 @@ void WriteImage(const fs::path& path, const cv::Mat& image);
 std::string IndexName(int i);
 
 /// Rectified test camera of the given size: f = 50, centred principal point, baseline 0.1 m.
+/// A 50 px camera of the given size (0.1 m baseline).
 StereoCamera TestCamera(const cv::Size& size);
 /// A smooth trajectory of n poses at t0 + i * dt.
 Trajectory TestTrajectory(int n, double t0, double dt);

@@ -72,10 +72,12 @@ double EdgeNees(const OdometryEdge& edge, const Trajectory& truth,
   return delta.dot(edge.information * delta);
 }
 
-SimRun RunSimulator(sim::Scenario scenario, double scale) {
+SimRun RunSimulator(sim::Scenario scenario, double scale, double duration_s) {
   sim::SimConfig config;
   config.scenario = scenario;
   config.scale = scale;
+  config.duration_s = duration_s;
+  config.threads = 1;  // one core per test: ctest -j runs the tests side by side
   const sim::Simulator simulator(config);
   Odometry odometry(simulator.Camera());
   SimRun run;
@@ -134,13 +136,15 @@ void ExpectConsistentInformation(const SimRun& run) {
 }
 
 // Each test is its own process (gtest_discover_tests), so one test holds every check of the
-// runs it renders: the default field and the distinctive control at scale 0.5 (a few minutes).
-// Full scale (1024x544) is run by bench/odometry_run (see bench/README.md).
+// runs it renders: the default field and the distinctive control at scale 0.5, the first 90 s
+// of each (about 230 m: KITTI drift over its 100 m and 200 m segments). The whole 180 s field
+// runs in tests/slam/pipeline_e2e_test.cpp and `furrow demo`; full scale (1024x544) in
+// bench/odometry_run.
 TEST(OdometrySim, FieldAtHalfScaleDriftsLessThanOnePercentAndDistinctiveAsWell) {
-  const SimRun field = RunSimulator(sim::Scenario::kField, 0.5);
+  const SimRun field = RunSimulator(sim::Scenario::kField, 0.5, 90.0);
   const std::optional<eval::KittiDrift> a = ExpectAccurate(field, "field, scale 0.5");
   ExpectConsistentInformation(field);
-  const SimRun distinctive = RunSimulator(sim::Scenario::kDistinctive, 0.5);
+  const SimRun distinctive = RunSimulator(sim::Scenario::kDistinctive, 0.5, 90.0);
   const std::optional<eval::KittiDrift> b = ExpectAccurate(distinctive, "distinctive, scale 0.5");
   // "At least as good" within a margin for the randomness of two different worlds.
   if (a && b) {

@@ -8,41 +8,21 @@
 
 #include "furrow/frontend/keyframe.hpp"
 #include "furrow/frontend/refine.hpp"
+#include "support/synthetic_scene.hpp"
+#include "support/test_camera.hpp"
 
 namespace furrow::frontend::testing {
 
-inline StereoCamera TestCamera() {
-  StereoCamera camera;
-  camera.fx = camera.fy = 500.0;
-  camera.cx = 320.0;
-  camera.cy = 240.0;
-  camera.baseline_m = 0.2;
-  camera.width = 640;
-  camera.height = 480;
-  return camera;
-}
+using furrow::testing::Scene;
+using furrow::testing::TestCamera;
 
 inline Eigen::Vector3d Triangulate(const StereoCamera& camera, const Eigen::Vector3d& z) {
   return *camera.BackProject(z.head<2>(), z.x() - z.z());
 }
 
-struct Scene {
-  Pose T_m_c;                        ///< truth
-  std::vector<Eigen::Vector3d> p_m;  ///< true points in m
-};
-
+/// n points at depths 2..max_depth seen from a camera within 0.08 rad and 0.4 m of m's origin.
 inline Scene MakeScene(std::size_t n, double max_depth, std::mt19937_64& rng) {
-  const StereoCamera camera = TestCamera();
-  std::uniform_real_distribution<double> u(0.0, camera.width), v(0.0, camera.height),
-      depth(2.0, max_depth), angle(-0.08, 0.08), shift(-0.4, 0.4);
-  Scene scene;
-  scene.T_m_c = Pose(ExpSO3(Eigen::Vector3d(angle(rng), angle(rng), angle(rng))),
-                     Eigen::Vector3d(shift(rng), shift(rng), shift(rng)));
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d uv(u(rng), v(rng));
-    scene.p_m.push_back(scene.T_m_c * camera.BackProjectDepth(uv, depth(rng)));
-  }
-  return scene;
+  return furrow::testing::MakeScene(TestCamera(), n, {2.0, max_depth, 0.08, 0.4}, rng);
 }
 
 /// Observations of the scene: current measurements with std. dev. sigma_c (x octave scale), and

@@ -1,4 +1,4 @@
-// Stereo matching on real rectified pairs against reference disparities (issue 7): prints the
+// Stereo matching on real rectified pairs against reference disparities: prints the
 // fraction of matches within 1 px of the reference; the issue's target is above 95 %.
 //   - Middlebury Aloe (full size, via OpenCV's sample data): aloeGT.png holds the disparity in
 //     pixels times 1, 0 = unknown (OpenCV's ximgproc::readGT reads these 8-bit Middlebury maps

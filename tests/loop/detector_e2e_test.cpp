@@ -1,7 +1,7 @@
 // The detector on the simulator's field at scale 0.5 (512 x 272): keyframes chosen from the
 // ground truth every 0.5 m or 10 degrees (the paper's VPR protocol), ORB + stereo matching of
 // the frontend, the shipped vocabulary. A detection is correct when the two cameras are within
-// 2 m and T_m_q is within 1 m of the truth (issue 8). Prints the three modes side by side and
+// 2 m and T_m_q is within 1 m of the truth. Prints the three modes side by side and
 // asserts the hard targets: no wrong loop, a median translation error below 5 cm, and no more
 // wrong loops than the faithful mode.
 #include <gtest/gtest.h>
@@ -123,7 +123,7 @@ TEST(DetectorField, FindsCorrectLoopsOnlyAndBeatsTheFaithfulMode) {
   sim::SimConfig sim_config;
   sim_config.scenario = sim::Scenario::kField;
   sim_config.scale = 0.5;
-  sim_config.threads = 2;
+  sim_config.threads = 1;        // one core per test: ctest -j runs the tests side by side
   sim_config.duration_s = 80.0;  // two headland revisits; the full 180 s takes minutes
   const sim::Simulator simulator(sim_config);
   const Stopwatch rendering;

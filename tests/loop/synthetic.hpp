@@ -12,18 +12,12 @@
 #include "furrow/core/stereo_camera.hpp"
 #include "furrow/frontend/features.hpp"
 #include "furrow/vocab/descriptor.hpp"
+#include "support/test_camera.hpp"
 
 namespace furrow::loop::test {
 
 inline StereoCamera TestCamera() {
-  StereoCamera c;
-  c.fx = c.fy = 290.0;
-  c.cx = 256.0;
-  c.cy = 136.0;
-  c.baseline_m = 0.21;
-  c.width = 512;
-  c.height = 272;
-  return c;
+  return furrow::testing::HalfScaleSimCamera();
 }
 
 struct Landmark {

@@ -91,6 +91,20 @@ TEST_F(RunReport, ReportHtmlIsOneSelfContainedPage) {
   EXPECT_NE(plain.find("No ground truth"), std::string::npos);
 }
 
+TEST_F(RunReport, ReportHtmlWithGroundTruthMatchingNoPoseIsAnEmptyErrorPanel) {
+  // Ground truth that covers no frame: both evaluations are invalid and have no error samples.
+  // The error-over-time panel used to step its time axis from 1e300 forever.
+  RunInfo info = Off().info;
+  info.evaluation = slam::RunEvaluation{};
+  const std::string html = ReportHtml(*Off().pipeline, info);
+  EXPECT_EQ(html.substr(html.size() - 8), "</html>\n");
+  for (std::size_t at = html.find("<svg"); at != std::string::npos;
+       at = html.find("<svg", at + 1)) {
+    const std::size_t end = html.find("</svg>", at) + 6;
+    EXPECT_EQ(XmlProblem(html.substr(at, end - at)), "") << "SVG at offset " << at;
+  }
+}
+
 TEST_F(RunReport, FinalGraphHasEveryKeyframeAndTheKeptEdges) {
   for (const SimRun* run : {&Off(), &On()}) {
     const slam::Pipeline& p = *run->pipeline;

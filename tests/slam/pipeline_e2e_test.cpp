@@ -1,4 +1,4 @@
-// End-to-end accuracy tests of the pipeline (issue 9) on the simulated field at half scale, fed
+// End-to-end accuracy tests of the pipeline on the simulated field at half scale, fed
 // frame by frame through the streaming API straight from the renderer (no files): loops cut the
 // ATE to at most 0.3 of the odometry's with no harmful loop; loops off gives the odometry
 // exactly; two runs are identical; a 2-second black gap splits the run into segments that a loop
@@ -24,6 +24,7 @@ sim::SimConfig Field(double duration_s) {
   sim::SimConfig c;
   c.scale = 0.5;
   c.duration_s = duration_s;
+  c.threads = 1;  // one core per test: ctest -j runs the tests side by side
   return c;
 }
 
@@ -62,18 +63,10 @@ int Accepted(const Pipeline& p) {
   return n;
 }
 
-TEST(PipelineSim, FieldLoopsCutTheErrorAndLoopsOffIsTheOdometry) {
+TEST(PipelineSim, FieldLoopsCutTheError) {
   const sim::Simulator simulator(Field(180.0));
-  PipelineSettings with_loops, without;
-  without.pipeline.loops = false;
-  Pipeline loops(simulator.Camera(), &Vocabulary(), with_loops);
-  Pipeline odometry(simulator.Camera(), nullptr, without);
-  FeedAll(simulator, {&loops, &odometry});
-
-  // Loops off: the loop-corrected trajectory is the odometry, bit for bit, and the frontend is
-  // not affected by the loop module.
-  ExpectIdentical(odometry.Trajectory(), odometry.OdometryTrajectory(), "no-loops trajectory");
-  ExpectIdentical(odometry.OdometryTrajectory(), loops.OdometryTrajectory(), "odometry");
+  Pipeline loops(simulator.Camera(), &Vocabulary(), PipelineSettings{});
+  FeedAll(simulator, {&loops});
 
   const RunEvaluation e = EvaluateRun(loops, simulator.GroundTruth(), GroundTruthFrames(simulator),
                                       eval::EvalConfig{}, eval::LoopMetricsConfig{});
@@ -100,14 +93,22 @@ TEST(PipelineSim, FieldLoopsCutTheErrorAndLoopsOffIsTheOdometry) {
   EXPECT_EQ(e.detected.wrong, 0);
 }
 
-TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemAndRunsAreDeterministic) {
+TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemRunsAreDeterministicLoopsOffIsTheOdometry) {
   sim::SimConfig c = Field(60.0);
   c.blackout_start_s = 20.0;
   c.blackout_duration_s = 2.0;
   const sim::Simulator simulator(c);
+  PipelineSettings without;
+  without.pipeline.loops = false;
   Pipeline a(simulator.Camera(), &Vocabulary(), PipelineSettings{});
   Pipeline b(simulator.Camera(), &Vocabulary(), PipelineSettings{});
-  FeedAll(simulator, {&a, &b});
+  Pipeline odometry(simulator.Camera(), nullptr, without);
+  FeedAll(simulator, {&a, &b, &odometry});
+
+  // Loops off: the loop-corrected trajectory is the odometry, bit for bit, and the frontend is
+  // not affected by the loop module.
+  ExpectIdentical(odometry.Trajectory(), odometry.OdometryTrajectory(), "no-loops trajectory");
+  ExpectIdentical(odometry.OdometryTrajectory(), a.OdometryTrajectory(), "odometry");
 
   // Deterministic: the same frames give the same everything.
   ExpectIdentical(a.Trajectory(), b.Trajectory(), "loop-corrected trajectory");

@@ -1,4 +1,4 @@
-// Unit tests of the pipeline (furrow/apps/pipeline.hpp, run_evaluation.hpp): odometry
+// Unit tests of the pipeline (furrow/slam/pipeline.hpp, ledger.hpp): odometry
 // composition and its covariance, the odometry check of a loop, verdicts, and the streaming API
 // on a short simulated log (loops off, and loops on with the shipped vocabulary).
 #include <gtest/gtest.h>

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/temp_dir.hpp"
 #include "test_util.hpp"
 
 namespace furrow::vocab {
@@ -37,20 +38,6 @@ std::string ErrorOf(const std::string& bytes) {
   }
   return "accepted";
 }
-
-class TempDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ =
-        std::filesystem::temp_directory_path() /
-        ("furrow_vocab_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-  std::filesystem::path dir_;
-};
 
 TEST(BinaryFormat, HeaderLayout) {
   const Vocabulary voc(test::SmallTree());
@@ -111,13 +98,14 @@ TEST(BinaryFormat, RejectsTruncatedAndCorrupted) {
   EXPECT_NE(ErrorOf(bytes).find("accepted"), std::string::npos);
 }
 
-TEST_F(TempDir, FilesByExtension) {
+TEST(VocabularyFiles, FilesByExtension) {
+  const furrow::testing::TempDir dir;
   std::mt19937_64 rng(13);
   const Vocabulary voc = TrainedVocabulary(rng);
-  WriteVocabulary(voc, Path("v.fvoc"), VocabFormat::kBinary);
-  WriteVocabulary(voc, Path("v.txt"), VocabFormat::kText);
-  const Vocabulary b = ReadVocabulary(Path("v.fvoc"));
-  const Vocabulary t = ReadVocabulary(Path("v.txt"));
+  WriteVocabulary(voc, dir.File("v.fvoc"), VocabFormat::kBinary);
+  WriteVocabulary(voc, dir.File("v.txt"), VocabFormat::kText);
+  const Vocabulary b = ReadVocabulary(dir.File("v.fvoc"));
+  const Vocabulary t = ReadVocabulary(dir.File("v.txt"));
   EXPECT_EQ(FormatBinary(b), FormatBinary(voc));
   EXPECT_EQ(FormatBinary(t), FormatBinary(voc));
   EXPECT_EQ(FormatFromPath("a/B.FVOC"), VocabFormat::kBinary);
@@ -125,15 +113,15 @@ TEST_F(TempDir, FilesByExtension) {
   EXPECT_EQ(FormatFromPath("voc.yml.gz"), VocabFormat::kYaml);
   EXPECT_EQ(FormatFromPath("voc.xml"), VocabFormat::kYaml);
   EXPECT_THROW(FormatFromPath("voc.bin"), InputError);
-  EXPECT_THROW(ReadVocabulary(Path("missing.fvoc")), InputError);
+  EXPECT_THROW(ReadVocabulary(dir.File("missing.fvoc")), InputError);
   // A file cut short on disk.
   const std::string bytes = FormatBinary(voc);
-  std::ofstream(Path("cut.fvoc"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  std::ofstream(dir.File("cut.fvoc"), std::ios::binary) << bytes.substr(0, bytes.size() / 2);
   try {
-    ReadVocabulary(Path("cut.fvoc"));
+    ReadVocabulary(dir.File("cut.fvoc"));
     ADD_FAILURE() << "accepted a truncated file";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), Path("cut.fvoc"));
+    EXPECT_EQ(e.file(), dir.File("cut.fvoc"));
     EXPECT_NE(e.reason().find("truncated"), std::string::npos);
   }
 }

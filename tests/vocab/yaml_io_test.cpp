@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/temp_dir.hpp"
 #include "test_util.hpp"
 
 namespace furrow::vocab {
@@ -21,17 +22,8 @@ std::string SharedData(const std::string& rel) {
 
 class YamlTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("furrow_vocab_yaml_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   std::string Write(const std::string& name, const std::string& text) const {
-    const std::string p = (dir_ / name).string();
-    std::ofstream(p) << text;
-    return p;
+    return dir_.Write(name, text);
   }
   std::string ErrorOf(const std::string& text) const {
     try {
@@ -41,7 +33,7 @@ class YamlTest : public ::testing::Test {
     }
     return "accepted";
   }
-  fs::path dir_;
+  furrow::testing::TempDir dir_;
 };
 
 std::string Desc(int first = 0) {
@@ -89,13 +81,13 @@ TEST_F(YamlTest, ReadsDbow2SmallVocabulary) {
   EXPECT_EQ(via_text.Transform(ds, 2).bow, bf.bow);
   EXPECT_EQ(via_binary.Transform(ds, 2).features, bf.features);
   // And our YAML writer gives it back.
-  WriteVocabulary(voc, (dir_ / "copy.yml.gz").string(), VocabFormat::kYaml);
-  EXPECT_EQ(FormatBinary(ReadVocabulary((dir_ / "copy.yml.gz").string())), FormatBinary(voc));
+  WriteVocabulary(voc, dir_.File("copy.yml.gz"), VocabFormat::kYaml);
+  EXPECT_EQ(FormatBinary(ReadVocabulary(dir_.File("copy.yml.gz"))), FormatBinary(voc));
 }
 
 TEST_F(YamlTest, WriterRoundTrip) {
   const Vocabulary voc(test::SmallTree());
-  const std::string p = (dir_ / "small.yml").string();
+  const std::string p = dir_.File("small.yml");
   WriteVocabulary(voc, p, VocabFormat::kYaml);
   EXPECT_EQ(FormatBinary(ReadVocabulary(p)), FormatBinary(voc));
   EXPECT_EQ(ReadVocabulary(Write("ok.yml", Yaml())).WordCount(), 2U);

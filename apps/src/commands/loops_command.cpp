@@ -1,4 +1,4 @@
-// `furrow loops LOG`: loop detection alone on a log, as in the paper's experiments (issue 8).
+// `furrow loops LOG`: loop detection alone on a log, as in the paper's experiments.
 // Keyframes come from the frontend's odometry (or, with --keyframes-from-gt, every 0.5 m or
 // 10 degrees of ground truth); the loop detector runs over them; with ground truth each
 // detection is judged (cameras within --gt-radius, T_m_q within 1 m). Writes DIR/loops.csv,

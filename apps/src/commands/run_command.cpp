@@ -1,4 +1,4 @@
-// `furrow run LOG -o DIR`: the whole pipeline (furrow/apps/pipeline.hpp) over a log, the files of
+// `furrow run LOG -o DIR`: the whole pipeline (furrow/slam/pipeline.hpp) over a log, the files of
 // ARCHITECTURE.md "Files" in DIR, and with ground truth both trajectories' errors and the
 // per-loop ledger. --max-ate, --max-drift-pct and --min-loops make the exit code 3 when missed.
 // `furrow demo [-o DIR]`: simulates the default field (cached by its parameters), then runs.

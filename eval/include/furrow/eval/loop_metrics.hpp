@@ -1,6 +1,6 @@
-// Loop-detection metrics of `furrow loops` (issue 8), I/O free. In: the keyframes (stamp, ground
-// truth T_w_c when known) and the detections (query, match, estimated T_m_q). Out: each
-// detection judged against the ground truth, precision, recall over the keyframes that revisit
+// Loop-detection metrics of `furrow loops` and of the run ledger, I/O free. In: the keyframes
+// (stamp, ground truth T_w_c when known) and the detections (query, match, estimated T_m_q). Out:
+// each detection judged against the ground truth, precision, recall over the keyframes that revisit
 // an older place, the revisit stretches and the error distributions (median, mean, p90, max).
 // A detection is correct when the ground-truth cameras are within gt_radius_m and, when it has a
 // pose, ||t_est - t_gt|| of T_m_q is below max_translation_error_m (mono mode has no pose).

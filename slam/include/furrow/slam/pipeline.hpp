@@ -1,4 +1,4 @@
-// furrow::apps::Pipeline: the whole system of ARCHITECTURE.md "Data flow", one frame at a time.
+// furrow::slam::Pipeline: the whole system of ARCHITECTURE.md "Data flow", one frame at a time.
 // Frontend odometry -> keyframes -> loop detector -> pose graph (backend). Every keyframe is a
 // node, every odometry edge carries the frontend's information; a loop the detector verifies is
 // checked against the odometry between its keyframes (chi-square, PipelineConfig::loop_chi2)

@@ -1,0 +1,13 @@
+# `furrow simulate` as a process: bad arguments exit 2 with one line; a small run writes a
+# complete furrow log (check_simulate.cmake).
+set(SIM_OUT ${CMAKE_CURRENT_BINARY_DIR}/simulate_out)
+furrow_cli_test(simulate_negative_scale 2 ARGS simulate -o ${SIM_OUT}_neg --scale -1
+  ERR "--scale" ERR_LINES 1)
+furrow_cli_test(simulate_unknown_scenario 2 ARGS simulate -o ${SIM_OUT}_bad --scenario vineyard
+  ERR "vineyard" ERR_LINES 1)
+furrow_cli_test(simulate_unwritable_folder 2 ARGS simulate -o /proc/furrow-sim --duration-s 0.1
+  --scale 0.25 ERR "cannot create" ERR_LINES 1)
+add_test(NAME cli.simulate_writes_a_furrow_log
+         COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow> -DOUT=${SIM_OUT}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_simulate.cmake)
+set_tests_properties(cli.simulate_writes_a_furrow_log PROPERTIES LABELS unit)

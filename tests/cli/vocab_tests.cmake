@@ -1,0 +1,24 @@
+# `furrow vocab` as a process: train on the EuRoC micro sequence (skipped when absent), then
+# convert binary -> text -> binary (identical bytes) and show info; bad input exits 2.
+set(VOCAB_EUROC ${SHARED_DATA}/stereo/euroc_micro_V101)
+set(VOCAB_OUT ${CMAKE_CURRENT_BINARY_DIR}/vocab_out)
+file(MAKE_DIRECTORY ${VOCAB_OUT})
+furrow_cli_test(vocab_train 0
+  ARGS vocab train ${VOCAB_EUROC} -k 4 -L 3 --max-images 20 -o ${VOCAB_OUT}/v.fvoc
+  OUT "k 4, L 3, [0-9]+ words" REQUIRES ${VOCAB_EUROC} SETUP vocab_trained)
+furrow_cli_test(vocab_to_text 0 ARGS vocab convert ${VOCAB_OUT}/v.fvoc ${VOCAB_OUT}/v.txt
+  REQUIRES ${VOCAB_EUROC} SETUP vocab_text NEEDS vocab_trained)
+furrow_cli_test(vocab_to_binary 0 ARGS vocab convert ${VOCAB_OUT}/v.txt ${VOCAB_OUT}/v2.fvoc
+  REQUIRES ${VOCAB_EUROC} SETUP vocab_binary NEEDS vocab_text)
+furrow_cli_test(vocab_round_trip_identical 0 RAW
+  ARGS ${CMAKE_COMMAND} -E compare_files ${VOCAB_OUT}/v.fvoc ${VOCAB_OUT}/v2.fvoc
+  REQUIRES ${VOCAB_EUROC} NEEDS vocab_binary)
+furrow_cli_test(vocab_info 0
+  ARGS vocab info ${VOCAB_OUT}/v.fvoc --log ${VOCAB_EUROC} --max-images 10
+  OUT "checksum +[0-9a-f]+.*words used" REQUIRES ${VOCAB_EUROC} NEEDS vocab_trained)
+furrow_cli_test(vocab_info_missing 2 ARGS vocab info /nonexistent.fvoc
+  ERR "/nonexistent.fvoc: cannot open")
+furrow_cli_test(vocab_info_bad_text 2 ARGS vocab info ${PROJECT_SOURCE_DIR}/vocab/README.md --from text
+  ERR "README.md:line 1: header must be 4 integers")
+furrow_cli_test(vocab_bad_extension 2 ARGS vocab convert /nonexistent.fvoc ${VOCAB_OUT}/v.bin
+  ERR "unknown vocabulary format")

@@ -1,0 +1,52 @@
+# furrow_cli_test(NAME CODE ARGS... [OUT regex] [ERR regex] [ERR_LINES n] [REQUIRES path]
+#                 [CLEAN path] [NO_PATH path] [FILES a|b|...] [SETUP fixture] [NEEDS fixture]
+#                 [LABEL unit|e2e] [RAW])
+# One process test `cli.NAME`: runs `furrow ARGS...` from the repository root (RAW: ARGS is the
+# whole command, e.g. `cmake -E compare_files a b`) through check_exit.cmake, which checks the exit
+# code CODE, stdout against OUT, stderr against ERR and its line count, that CLEAN was removed
+# before, NO_PATH absent and FILES present after. REQUIRES: skipped (not failed) when that path
+# is absent, e.g. ../shared/data. SETUP/NEEDS: CTest fixtures (FIXTURES_SETUP/FIXTURES_REQUIRED).
+set(FURROW_CHECK_EXIT ${CMAKE_CURRENT_LIST_DIR}/check_exit.cmake)
+function(furrow_cli_test name code)
+  cmake_parse_arguments(ARG "RAW" "OUT;ERR;ERR_LINES;REQUIRES;CLEAN;NO_PATH;FILES;SETUP;NEEDS;LABEL"
+                        "ARGS" ${ARGN})
+  set(defs -DEXPECT_CODE=${code})
+  foreach(key CLEAN NO_PATH FILES)
+    if(DEFINED ARG_${key})
+      set(var ${key})
+      if(key STREQUAL "CLEAN")
+        set(var CLEAN_PATH)
+      elseif(key STREQUAL "NO_PATH")
+        set(var EXPECT_NO_PATH)
+      else()
+        set(var EXPECT_FILES)
+      endif()
+      list(APPEND defs "-D${var}=${ARG_${key}}")
+    endif()
+  endforeach()
+  foreach(key OUT ERR ERR_LINES)
+    if(DEFINED ARG_${key})
+      list(APPEND defs "-DEXPECT_${key}=${ARG_${key}}")
+    endif()
+  endforeach()
+  if(DEFINED ARG_REQUIRES)
+    list(APPEND defs "-DREQUIRE_PATH=${ARG_REQUIRES}")
+  endif()
+  if(ARG_RAW)
+    string(REPLACE ";" "|" cmd "${ARG_ARGS}")
+  else()
+    string(REPLACE ";" "|" cmd "$<TARGET_FILE:furrow>;${ARG_ARGS}")
+  endif()
+  if(NOT ARG_LABEL)
+    set(ARG_LABEL unit)
+  endif()
+  add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" ${defs} -P ${FURROW_CHECK_EXIT}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.${name} PROPERTIES LABELS ${ARG_LABEL} SKIP_REGULAR_EXPRESSION "SKIP: ")
+  if(DEFINED ARG_SETUP)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_SETUP ${ARG_SETUP})
+  endif()
+  if(DEFINED ARG_NEEDS)
+    set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED ${ARG_NEEDS})
+  endif()
+endfunction()
