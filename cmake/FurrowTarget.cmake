@@ -8,8 +8,11 @@ function(furrow_target_settings target)
     -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
     -Wimplicit-fallthrough)
   if(FURROW_SANITIZE)
+    # -O1 -g1, as the sanitizers' documentation advises: line tables are all a report needs
+    # (full debug info doubles the build time of the Debug pass), and -O1 runs the instrumented
+    # tests about twice as fast as -O0. Assertions stay on (Debug: no NDEBUG).
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
-                                             -fno-sanitize-recover=all)
+                                             -fno-sanitize-recover=all -O1 -g1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -1,12 +1,14 @@
 // End-to-end accuracy tests of the pipeline on the simulated field at half scale, fed
-// frame by frame through the streaming API straight from the renderer (no files): loops cut the
-// ATE to at most 0.3 of the odometry's with no harmful loop; loops off gives the odometry
-// exactly; two runs are identical; a 2-second black gap splits the run into segments that a loop
-// joins again. Figures are printed as "[ pipeline ]" lines.
+// frame by frame through the streaming API straight from the renderer (no files): over the whole
+// field the odometry drifts less than 1 % and 0.5 deg/100 m with consistent edge information, and
+// loops cut the ATE to at most 0.3 of the odometry's with no harmful loop; loops off gives the
+// odometry exactly; two runs are identical; a 2-second black gap splits the run into segments
+// that a loop joins again. Figures are printed as "[ pipeline ]" lines.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "furrow/frontend/keyframe.hpp"
 #include "furrow/sim/simulator.hpp"
 #include "furrow/slam/ledger.hpp"
 #include "furrow/slam/pipeline.hpp"
@@ -56,6 +58,22 @@ void ExpectIdentical(const Trajectory& a, const Trajectory& b, const char* what)
   }
 }
 
+/// Mean NEES of the odometry edges of the pipeline's graph against the ground truth (6 expected).
+double OdometryEdgeNees(const Pipeline& p, const Trajectory& truth) {
+  double sum = 0.0;
+  int n = 0;
+  for (const PoseGraphEdge& e : p.optimizer().graph().edges) {
+    if (e.kind != EdgeKind::kOdometry) continue;
+    const Pose T_gt =
+        truth[p.keyframes()[static_cast<std::size_t>(e.a)].frame_index].pose.Inverse() *
+        truth[p.keyframes()[static_cast<std::size_t>(e.b)].frame_index].pose;
+    const Vector6d delta = frontend::TangentError(e.T_a_b, T_gt);
+    sum += delta.dot(e.information * delta);
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
 int Accepted(const Pipeline& p) {
   int n = 0;
   for (const LoopCandidate& c : p.loops())
@@ -63,10 +81,17 @@ int Accepted(const Pipeline& p) {
   return n;
 }
 
-TEST(PipelineSim, FieldLoopsCutTheError) {
+TEST(PipelineSim, FieldOdometryDriftsLessThanOnePercentAndLoopsCutTheError) {
   const sim::Simulator simulator(Field(180.0));
   Pipeline loops(simulator.Camera(), &Vocabulary(), PipelineSettings{});
   FeedAll(simulator, {&loops});
+
+  // The frontend alone: every frame tracked, KITTI drift and the information of its edges.
+  EXPECT_EQ(loops.OdometryTrajectory().size(), simulator.size());
+  const double nees = OdometryEdgeNees(loops, simulator.GroundTruth());
+  std::printf("[ pipeline ] odometry edges: mean NEES %.3f (6 expected)\n", nees);
+  EXPECT_GT(nees, 2.0);
+  EXPECT_LT(nees, 15.0);
 
   const RunEvaluation e = EvaluateRun(loops, simulator.GroundTruth(), GroundTruthFrames(simulator),
                                       eval::EvalConfig{}, eval::LoopMetricsConfig{});
@@ -86,6 +111,10 @@ TEST(PipelineSim, FieldLoopsCutTheError) {
       e.odometry.ate.rmse, e.loops.ate.rmse, e.loops.ate.rmse / e.odometry.ate.rmse,
       e.odometry.kitti ? e.odometry.kitti->t_err_pct : -1.0,
       e.loops.kitti ? e.loops.kitti->t_err_pct : -1.0);
+  ASSERT_TRUE(e.odometry.kitti.has_value());
+  EXPECT_GT(e.odometry.kitti->segments, 0u);
+  EXPECT_LT(e.odometry.kitti->t_err_pct, 1.0);
+  EXPECT_LT(e.odometry.kitti->r_err_deg_per_100m, 0.5);
   EXPECT_GE(Accepted(loops), 3);
   EXPECT_LE(e.loops.ate.rmse, 0.3 * e.odometry.ate.rmse);
   EXPECT_EQ(harmful, 0);

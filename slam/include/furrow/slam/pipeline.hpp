@@ -1,7 +1,7 @@
 // furrow::slam::Pipeline: the whole system of ARCHITECTURE.md "Data flow", one frame at a time.
 // Frontend odometry -> keyframes -> loop detector -> pose graph (backend). Every keyframe is a
 // node, every odometry edge carries the frontend's information; a loop the detector verifies is
-// checked against the odometry between its keyframes (chi-square, PipelineConfig::loop_chi2)
+// checked against the odometry between its keyframes (loop_check.hpp: chi-square, loop_chi2)
 // when both lie in one tracking segment, then added as a loop edge and the graph re-optimised
 // warm-started (the backend may still reject it as an outlier). Rejected loops stay in loops()
 // with their reason. Segments after a tracking loss stay apart until a loop connects them.
@@ -26,6 +26,7 @@
 #include "furrow/loop/config.hpp"
 #include "furrow/loop/result.hpp"
 #include "furrow/slam/config.hpp"
+#include "furrow/slam/loop_check.hpp"
 #include "furrow/vocab/vocabulary.hpp"
 
 namespace furrow::loop {
@@ -156,25 +157,5 @@ class Pipeline {
   std::int64_t current_keyframe_ = -1;
   StageTimer timer_;
 };
-
-/// Covariance of the composed odometry T_m_q from keyframe m to keyframe q of one segment (the
-/// edges' covariances propagated to first order in the tangent of frontend/keyframe.hpp).
-/// `edges[k]` is the edge into keyframe k. Returns the composed pose and its covariance.
-std::pair<Pose, Matrix6d> ComposeOdometry(
-    const std::vector<std::optional<frontend::OdometryEdge>>& edges, std::int64_t m,
-    std::int64_t q);
-
-/// The odometry check of a loop T_m_q (with its information) between keyframes m < q of one
-/// segment: the correction delta = TangentError(composed odometry, T_m_q) and its squared
-/// Mahalanobis distance under the odometry covariance + drift allowance (PipelineConfig) + the
-/// loop's covariance.
-struct LoopCheck {
-  double chi2 = 0.0;
-  double correction_m = 0.0, correction_deg = 0.0;
-  double path_m = 0.0;  ///< odometry path length between the two keyframes
-};
-LoopCheck CheckLoopWithOdometry(const std::vector<std::optional<frontend::OdometryEdge>>& edges,
-                                std::int64_t m, std::int64_t q, const Pose& T_m_q,
-                                const Matrix6d& information, const PipelineConfig& config);
 
 }  // namespace furrow::slam
