@@ -22,6 +22,17 @@ endfunction()
 # its own (CLI11). They change no code, only how often the compiler parses those headers: most
 # of the build time of the tests and the commands. -DFURROW_PCH=OFF builds without.
 option(FURROW_PCH "Precompile third-party headers of the tests and the furrow executable" ON)
+# furrow_test_settings(<target>): furrow_target_settings plus, in optimised builds, -O1 for the
+# test code itself: the libraries under test keep their -O3, the tests' own code (fixtures,
+# checks) compiles in about half the time and runs as fast where it matters (it calls the
+# libraries). IEEE arithmetic is the same at any -O (no -ffast-math, no FMA contraction).
+function(furrow_test_settings target)
+  furrow_target_settings(${target})
+  if(CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+    target_compile_options(${target} PRIVATE -O1)
+  endif()
+endfunction()
+
 function(furrow_test_pch target)
   if(NOT FURROW_PCH)
     return()
@@ -29,7 +40,7 @@ function(furrow_test_pch target)
   if(NOT TARGET furrow_test_pch)
     add_library(furrow_test_pch STATIC ${PROJECT_SOURCE_DIR}/tests/support/pch.cpp)
     target_link_libraries(furrow_test_pch PRIVATE GTest::gtest Eigen3::Eigen opencv_core)
-    furrow_target_settings(furrow_test_pch)
+    furrow_test_settings(furrow_test_pch)
     target_precompile_headers(furrow_test_pch PRIVATE <gtest/gtest.h> <Eigen/Core>
                               <Eigen/Geometry> <opencv2/core.hpp> <string> <vector> <map>
                               <memory> <optional> <functional> <random> <filesystem>)
@@ -75,7 +86,7 @@ function(furrow_test name)
   endif()
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
-  furrow_target_settings(${name})
+  furrow_test_settings(${name})
   furrow_test_pch(${name})
   if(skip_e2e)
     return()

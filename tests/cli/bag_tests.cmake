@@ -52,7 +52,7 @@ set_tests_properties(cli.bag_info_cut cli.bag_trajectory_cut PROPERTIES FIXTURES
 set(SIM_BAG ${BAG_OUT}/sim.bag)
 add_executable(furrow_make_test_bag make_test_bag.cpp)
 target_link_libraries(furrow_make_test_bag PRIVATE furrow_sim furrow_bag_writer)
-furrow_target_settings(furrow_make_test_bag)
+furrow_test_settings(furrow_make_test_bag)
 add_test(NAME cli.bag_make_sim COMMAND furrow_make_test_bag ${SIM_BAG} 4)
 set_tests_properties(cli.bag_make_sim PROPERTIES LABELS unit FIXTURES_SETUP bag_sim)
 set(SIM_TOPICS --left /cam0/image_raw --right /cam1/image_raw)

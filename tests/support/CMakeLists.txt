@@ -5,5 +5,5 @@ if(FURROW_HAVE_ROSBAG)
   target_include_directories(furrow_bag_writer PUBLIC ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(furrow_bag_writer PUBLIC furrow_core PRIVATE furrow_rosbag_deps
                                           opencv_imgproc opencv_imgcodecs)
-  furrow_target_settings(furrow_bag_writer)
+  furrow_test_settings(furrow_bag_writer)
 endif()
