@@ -18,7 +18,8 @@ furrow_target_settings(furrow_vocab_bench)
 
 # furrow_odometry_run LOG OUT.txt: frontend odometry over a log, TUM trajectory, stage timing.
 add_executable(furrow_odometry_run odometry_run.cpp)
-target_link_libraries(furrow_odometry_run PRIVATE furrow_frontend furrow_datasets furrow_eval furrow_sim)
+target_link_libraries(furrow_odometry_run PRIVATE furrow_frontend furrow_datasets furrow_eval furrow_sim
+                                          opencv_imgproc)
 furrow_target_settings(furrow_odometry_run)
 
 # furrow_frontend_bench [LEFT RIGHT] [--reps N]: ORB extraction, stereo matching and cv::ORB

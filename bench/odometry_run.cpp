@@ -4,14 +4,22 @@
 // input has ground truth for every frame and tracking never failed, the KITTI drift. The stage
 // times are wall times; "total per frame (cpu)" is the process CPU time of Track (all threads),
 // which holds on a machine shared with other work.
-//   furrow_odometry_run LOG OUT.txt [--frames N]
-//   furrow_odometry_run sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N]
+// The last line is the calibration health (frontend/rectification.hpp): the right image's
+// rectification residual as the frontend estimated it.
+//   furrow_odometry_run LOG OUT.txt [--frames N] [OPTIONS]
+//   furrow_odometry_run sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] [OPTIONS]
+// OPTIONS: --seed N (simulator seed); --residual DY,ROLL_DEG,SCALE (resample every right image
+// with that rectification residual first: a miscalibrated rig); --no-correct (measure the
+// residual but do not correct it).
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <exception>
 #include <memory>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
 
@@ -30,9 +38,10 @@ using furrow::StereoFrame;
 /// Frames from either a dataset folder or the simulator.
 class Source {
  public:
-  explicit Source(const std::string& spec) {
+  Source(const std::string& spec, std::uint64_t seed) {
     if (spec.rfind("sim:", 0) == 0) {
       furrow::sim::SimConfig config;
+      config.seed = seed;
       std::string rest = spec.substr(4);
       const auto next = [&rest]() {
         const std::size_t colon = rest.find(':');
@@ -95,15 +104,37 @@ void PrintDrift(const furrow::Trajectory& gt, const furrow::Trajectory& est) {
               drift.r_err_deg_per_100m, drift.segments);
 }
 
-int Run(const std::string& spec, const std::string& out, std::size_t max_frames) {
-  const Source source(spec);
-  furrow::frontend::Odometry odometry(source.Camera());
+struct Options {
+  std::size_t frames = static_cast<std::size_t>(-1);
+  std::uint64_t seed = 1;
+  std::optional<furrow::frontend::RectificationResidual> residual;
+  bool correct = true;
+};
+
+/// The right image a rig with rectification residual `r` would have taken.
+cv::Mat Miscalibrate(const cv::Mat& right, const furrow::StereoCamera& camera,
+                     const furrow::frontend::RectificationResidual& r) {
+  const cv::Point2d o = r.Apply(camera, {0, 0}), ex = r.Apply(camera, {1, 0}) - o,
+                    ey = r.Apply(camera, {0, 1}) - o;
+  const cv::Matx23d forward(ex.x, ey.x, o.x, ex.y, ey.y, o.y);
+  cv::Mat out;
+  cv::warpAffine(right, out, forward, right.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return out;
+}
+
+int Run(const std::string& spec, const std::string& out, const Options& options) {
+  const Source source(spec, options.seed);
+  furrow::frontend::FrontendConfig config;
+  config.rectification.correct = options.correct;
+  furrow::frontend::Odometry odometry(source.Camera(), config);
   furrow::StageTimer timer;
   furrow::Trajectory estimate;
   Tally tally;
-  const std::size_t n = std::min(source.Size(), max_frames);
+  const std::size_t n = std::min(source.Size(), options.frames);
   for (std::size_t i = 0; i < n; ++i) {
-    const StereoFrame frame = source.Frame(i);
+    StereoFrame frame = source.Frame(i);
+    if (options.residual)
+      frame.right = Miscalibrate(frame.right, source.Camera(), *options.residual);
     const double cpu0 = ProcessCpuMs();
     const furrow::frontend::TrackResult r = odometry.Track(frame);
     const double cpu_ms = ProcessCpuMs() - cpu0;
@@ -137,21 +168,45 @@ int Run(const std::string& spec, const std::string& out, std::size_t max_frames)
                estimate);
   }
   std::printf("trajectory written to %s\n", out.c_str());
+  std::printf("rectification: %s\n", odometry.rectification().Describe().c_str());
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 3 && !(argc == 5 && std::string(argv[3]) == "--frames")) {
-    std::fprintf(stderr,
-                 "usage: furrow_odometry_run LOG|sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt "
-                 "[--frames N]\n");
+  const char* usage =
+      "usage: furrow_odometry_run LOG|sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] "
+      "[--seed N] [--residual DY,ROLL_DEG,SCALE] [--no-correct]\n";
+  if (argc < 3) {
+    std::fprintf(stderr, "%s", usage);
     return 2;
   }
   try {
-    const std::size_t frames = argc == 5 ? std::stoul(argv[4]) : static_cast<std::size_t>(-1);
-    return Run(argv[1], argv[2], frames);
+    Options options;
+    for (int i = 3; i < argc; ++i) {
+      const std::string arg = argv[i];
+      const bool has_value = i + 1 < argc;
+      if (arg == "--frames" && has_value) {
+        options.frames = std::stoul(argv[++i]);
+      } else if (arg == "--seed" && has_value) {
+        options.seed = std::stoull(argv[++i]);
+      } else if (arg == "--residual" && has_value) {
+        furrow::frontend::RectificationResidual r;
+        double roll_deg = 0.0;
+        if (std::sscanf(argv[++i], "%lf,%lf,%lf", &r.dy_px, &roll_deg, &r.scale) != 3) {
+          throw furrow::InputError("--residual", "", "expected DY,ROLL_DEG,SCALE");
+        }
+        r.roll_rad = roll_deg * M_PI / 180.0;
+        options.residual = r;
+      } else if (arg == "--no-correct") {
+        options.correct = false;
+      } else {
+        std::fprintf(stderr, "%s", usage);
+        return 2;
+      }
+    }
+    return Run(argv[1], argv[2], options);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "furrow_odometry_run: %s\n", e.what());
     return 2;

@@ -10,6 +10,7 @@ furrow_library(furrow_frontend
     src/orb_pyramid.cpp
     src/orb_quadtree.cpp
     src/pnp.cpp
+    src/rectification.cpp
     src/refine.cpp
     src/stereo_candidates.cpp
     src/stereo_matcher.cpp

@@ -125,6 +125,34 @@ std::vector<Field<KeyframeConfig>> KeyframeFields() {
   };
 }
 
+std::vector<Field<RectificationConfig>> RectificationFields() {
+  using C = RectificationConfig;
+  return {
+      FlagField("estimate", &C::estimate,
+                "measure the right image's rectification residual on keyframes"),
+      FlagField("correct", &C::correct,
+                "resample the right images by the estimate once it is significant"),
+      NumberField("window_keyframes", &C::window_keyframes, "-", Range::Closed(1.0, 10000.0),
+                  "keyframes whose measurements the fit uses (the newest)"),
+      NumberField("max_points", &C::max_points, "-", Range::Closed(1.0, 100000.0),
+                  "vertical disparities measured per keyframe at most"),
+      NumberField("min_points", &C::min_points, "-", Range::Closed(3.0, 10000000.0),
+                  "no estimate before the window holds this many measurements"),
+      NumberField("half_window_px", &C::half_window_px, "px", Range::Closed(1.0, 50.0),
+                  "alignment patch half size"),
+      NumberField("min_isotropy", &C::min_isotropy, "-", Range::Closed(0.0, 1.0),
+                  "patches need gradient eigenvalues min / max at least this"),
+      NumberField("max_shift_px", &C::max_shift_px, "px", Range::Closed(0.1, 10.0),
+                  "vertical disparities larger than this are not measured"),
+      NumberField("apply_px", &C::apply_px, "px", Range::AtLeast(0.0),
+                  "correct once the estimate moves some pixel by more than this"),
+      NumberField("significance", &C::significance, "-", Range::AtLeast(0.0),
+                  "... and a parameter is this many standard errors from zero"),
+      NumberField("warn_px", &C::warn_px, "px", Range::AtLeast(0.0),
+                  "warn (recalibrate) when the residual moves some pixel by more than this"),
+  };
+}
+
 std::vector<Field<FrontendConfig>> FrontendFields() {
   using C = FrontendConfig;
   return Concat<C>({
@@ -132,6 +160,7 @@ std::vector<Field<FrontendConfig>> FrontendFields() {
       Section("stereo", &C::stereo, StereoMatchFields()),
       Section("tracking", &C::tracking, TrackingFields()),
       Section("keyframe", &C::keyframe, KeyframeFields()),
+      Section("rectification", &C::rectification, RectificationFields()),
   });
 }
 

@@ -48,7 +48,7 @@ const char* ToString(TrackStatus status) {
 }
 
 Odometry::Odometry(const StereoCamera& camera, const FrontendConfig& config)
-    : camera_(camera), config_(config) {
+    : camera_(camera), config_(config), rectification_(camera, config.rectification) {
   FURROW_CHECK(camera_.Validate().empty(), "Odometry needs a valid camera: " + camera_.Validate());
 }
 
@@ -59,10 +59,12 @@ TrackResult Odometry::Track(const StereoFrame& frame) {
     keyframe_.reset();
     result.reason = "empty or non 8-bit gray image";
   } else {
-    StereoFeatures features = ExtractAndMatch(frame, camera_, config_, &result);
+    StereoFrame rectified = frame;  // shares the images; the right one resampled if corrected
+    rectified.right = rectification_.Correct(frame.right);
+    StereoFeatures features = ExtractAndMatch(rectified, camera_, config_, &result);
     const Stopwatch tracking;
-    result = keyframe_ ? TrackFrame(frame, std::move(features), std::move(result))
-                       : StartSegment(frame, std::move(features), std::move(result));
+    result = keyframe_ ? TrackFrame(rectified, std::move(features), std::move(result))
+                       : StartSegment(rectified, std::move(features), std::move(result));
     result.times.tracking = tracking.ElapsedMs();
   }
   result.times.total = watch.ElapsedMs();
@@ -141,6 +143,7 @@ Keyframe Odometry::NewKeyframe(const StereoFrame& frame, StereoFeatures features
   if (config_.tracking.subpixel_alignment) {
     internal::RefineDisparities(frame.left, frame.right, camera_, config_.tracking, &features);
   }
+  rectification_.AddKeyframe(frame.left, frame.right, features, static_cast<long>(frame.index));
   keyframe_ =
       Keyframe{next_keyframe_id_++, frame.index, frame.t_s, T_w_c, segment_, std::move(features)};
   keyframe_left_ = frame.left.clone();

@@ -285,6 +285,12 @@ bool MakeTemplate(const cv::Mat& ref, const Eigen::Vector2d& uv, const AlignOpti
     case WarpModel::kTranslation: {
       const Eigen::Matrix2d H2 = H.topLeftCorner<2, 2>();
       if (!(H2.determinant() > 1e-12)) return false;
+      if (options.min_isotropy > 0.0) {
+        // Eigenvalues of the symmetric 2x2: mean +- sqrt(((a - d) / 2)^2 + b^2).
+        const double mean = 0.5 * (H2(0, 0) + H2(1, 1));
+        const double half = std::hypot(0.5 * (H2(0, 0) - H2(1, 1)), H2(0, 1));
+        if (!(mean - half >= options.min_isotropy * (mean + half))) return false;
+      }
       t->H_inv.topLeftCorner<2, 2>() = H2.inverse();
       return true;
     }

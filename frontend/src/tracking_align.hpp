@@ -28,6 +28,9 @@ struct AlignOptions {
   WarpModel model = WarpModel::kTranslation;
   double initial_scale = 1.0;  ///< starting scale of the warp (predicted zoom)
   bool remove_ramp = false;    ///< also ignore a linear brightness gradient across the patch
+  /// kTranslation only: reject patches whose gradient normal matrix has eigenvalues min / max
+  /// below this (an edge: its along-edge position is undetermined). 0 accepts any.
+  double min_isotropy = 0.0;
 };
 
 struct AlignBuffers;  // tracking_align.cpp

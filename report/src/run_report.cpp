@@ -92,6 +92,25 @@ void WriteLedger(JsonWriter* json, const slam::Pipeline& pipeline, const RunInfo
   json->EndArray();
 }
 
+/// "calibration": the right camera's rectification residual as the frontend estimated it.
+void WriteRectification(JsonWriter* j, const frontend::RectificationHealth& h) {
+  constexpr double kDeg = 57.29577951308232;
+  j->BeginObject("calibration");
+  j->Integer("keyframes_measured", h.keyframes);
+  j->Integer("vertical_disparities", h.points);
+  j->Number("dy_px", h.estimate.dy_px);
+  j->Number("dy_px_stddev", h.stddev.dy_px);
+  j->Number("roll_deg", h.estimate.roll_rad * kDeg);
+  j->Number("roll_deg_stddev", h.stddev.roll_rad * kDeg);
+  j->Number("scale", h.estimate.scale);
+  j->Number("scale_stddev", h.stddev.scale);
+  j->Number("fit_rms_px", h.rms_px);
+  j->Bool("corrected", h.correcting);
+  j->Integer("first_corrected_frame", h.first_corrected_frame);
+  j->Bool("warning", h.warn);
+  j->EndObject();
+}
+
 }  // namespace
 
 int Segments(const slam::Pipeline& pipeline) {
@@ -218,6 +237,7 @@ std::string MetricsJson(const slam::Pipeline& pipeline, const RunInfo& info) {
   j.Integer("loops_accepted", AcceptedLoops(pipeline));
   j.Integer("loops_rejected", RejectedLoops(pipeline));
   j.Integer("optimisations", pipeline.optimisations());
+  WriteRectification(&j, pipeline.rectification());
   j.String("alignment", info.alignment);
   j.Bool("ground_truth_positions_only", info.gt_positions_only);
   // eval's objects as `furrow eval --json` writes them, indented by two spaces (their first line

@@ -394,6 +394,8 @@ std::string ReportHtml(const slam::Pipeline& pipeline, const RunInfo& info) {
                      std::to_string(info.unreadable) + " unreadable)");
   fact("tracking segments", std::to_string(Segments(pipeline)));
   fact("keyframes", std::to_string(pipeline.keyframes().size()));
+  fact("stereo rectification (right camera residual)",
+       XmlEscape(pipeline.rectification().Describe()));
   fact("distance", Cell(LengthM(pipeline, info), 1) + " m");
   fact("loops", std::to_string(pipeline.loops().size()) + " verified candidates, " +
                     std::to_string(AcceptedLoops(pipeline)) + " accepted, " +

@@ -6,6 +6,7 @@ furrow_test(furrow_frontend_tests
     orb_extractor_test.cpp
     orb_opencv_test.cpp
     pnp_test.cpp
+    rectification_test.cpp
     refine_test.cpp
     stereo_matcher_test.cpp
     stereo_real_test.cpp

@@ -149,6 +149,13 @@ TEST_F(RunReport, MetricsJsonHasTheKeysCheckMetricsRequires) {
       EXPECT_EQ(j->Find("loops_accepted").number, AcceptedLoops(p));
       EXPECT_EQ(j->Find("realtime_factor").number, RealtimeFactor(info));
       EXPECT_EQ(j->Find("peak_memory_mb").number, 123.0);
+      const Json& calibration = j->Find("calibration");
+      const frontend::RectificationHealth& rect = p.rectification();
+      EXPECT_EQ(calibration.Find("keyframes_measured").number, rect.keyframes);
+      EXPECT_EQ(calibration.Find("dy_px").number, rect.estimate.dy_px);
+      EXPECT_EQ(calibration.Find("roll_deg").number, rect.estimate.roll_rad * 57.29577951308232);
+      EXPECT_EQ(calibration.Find("corrected").boolean, rect.correcting);
+      EXPECT_GT(rect.keyframes, 0);
       ASSERT_EQ(j->Find("warnings").array.size(), 1u);
       EXPECT_EQ(j->Find("warnings").array[0].string, info.warnings[0]);
       const Json* ledger = &j->Find("ledger");

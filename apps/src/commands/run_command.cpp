@@ -245,6 +245,15 @@ struct Outcome {
 /// After the last frame: the final solve, the evaluation against ground truth, peak memory.
 void Conclude(Prepared& p, const Stopwatch& watch, Outcome* o) {
   o->pipeline->Finish();
+  const frontend::RectificationHealth& rect = o->pipeline->rectification();
+  if (rect.warn) {
+    const std::string warning =
+        "the stereo rectification is off (right camera: " + rect.Describe() + "); furrow " +
+        (rect.correcting ? "corrected it online" : "did not correct it") +
+        ", but the rig needs recalibrating (or a new calib file)";
+    std::cerr << "run: warning: " << warning << "\n";
+    o->info.warnings.push_back(warning);
+  }
   o->info.wall_s = watch.ElapsedS();
   if (p.dataset->GroundTruth()) {
     o->info.ground_truth = *p.dataset->GroundTruth();
@@ -302,6 +311,7 @@ void PrintSummary(const slam::Pipeline& pipeline, const report::RunInfo& info,
       "keyframes, %.1f m\n",
       info.frames, report::TrackedFrames(pipeline), report::LostFrames(pipeline), info.unreadable,
       report::Segments(pipeline), pipeline.keyframes().size(), report::LengthM(pipeline, info));
+  std::printf("rectification: %s\n", pipeline.rectification().Describe().c_str());
   std::printf("loops: %zu candidates verified, %d accepted, %d rejected\n", pipeline.loops().size(),
               report::AcceptedLoops(pipeline), report::RejectedLoops(pipeline));
   if (info.evaluation) {

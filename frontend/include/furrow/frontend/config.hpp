@@ -83,14 +83,35 @@ struct KeyframeConfig {
 /// Keys of section frontend.keyframe.
 std::vector<Field<KeyframeConfig>> KeyframeFields();
 
+/// Calibration health (rectification.hpp): the right image's rectification residual, measured
+/// on keyframes and corrected online.
+struct RectificationConfig {
+  bool estimate = true;        ///< measure the residual from the keyframes' stereo matches
+  bool correct = true;         ///< resample the right images by the estimate once significant
+  int window_keyframes = 40;   ///< keyframes whose measurements the fit uses (the newest)
+  int max_points = 150;        ///< vertical disparities measured per keyframe at most
+  int min_points = 400;        ///< no estimate before the window holds this many
+  int half_window_px = 5;      ///< alignment patch half size, pixels
+  double min_isotropy = 0.15;  ///< patches need gradient eigenvalues min / max at least this
+                               ///< (edges leave the along-edge position undetermined)
+  double max_shift_px = 1.5;   ///< a vertical disparity larger than this is not measured
+  double apply_px = 0.05;      ///< correct once the estimate moves some pixel by more than this,
+  double significance = 5.0;   ///< ... with dy, roll or scale this many standard errors from 0
+  double warn_px = 0.3;        ///< warn (recalibrate) when it moves some pixel by more than this
+};
+/// Keys of section frontend.rectification.
+std::vector<Field<RectificationConfig>> RectificationFields();
+
 /// Everything frontend::Odometry needs.
 struct FrontendConfig {
-  OrbConfig orb;             ///< extraction, both images
-  StereoMatchConfig stereo;  ///< left/right matching
-  TrackingConfig tracking;   ///< frame-to-keyframe tracking
-  KeyframeConfig keyframe;   ///< keyframe policy
+  OrbConfig orb;                      ///< extraction, both images
+  StereoMatchConfig stereo;           ///< left/right matching
+  TrackingConfig tracking;            ///< frame-to-keyframe tracking
+  KeyframeConfig keyframe;            ///< keyframe policy
+  RectificationConfig rectification;  ///< calibration health of the stereo pair
 };
-/// Keys of section frontend: the four above, as orb.*, stereo.*, tracking.*, keyframe.*.
+/// Keys of section frontend: the five above, as orb.*, stereo.*, tracking.*, keyframe.*,
+/// rectification.*.
 std::vector<Field<FrontendConfig>> FrontendFields();
 
 }  // namespace furrow::frontend

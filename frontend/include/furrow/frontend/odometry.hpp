@@ -4,7 +4,8 @@
 // (x right, y down, z forward) in the world of its segment, counts; when the keyframe policy
 // fires, the new Keyframe and the OdometryEdge from the previous one (keyframe.hpp). After a
 // tracking loss no pose is reported; the next good frame starts a new segment whose world is
-// anchored at the last tracked pose (a guess: no edge links segments).
+// anchored at the last tracked pose (a guess: no edge links segments). The right image's
+// rectification residual is measured on keyframes and corrected online (rectification.hpp).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "furrow/core/stereo_camera.hpp"
 #include "furrow/frontend/config.hpp"
 #include "furrow/frontend/keyframe.hpp"
+#include "furrow/frontend/rectification.hpp"
 
 namespace furrow::frontend {
 
@@ -54,6 +56,9 @@ class Odometry {
   /// The camera must be valid (StereoCamera::Validate()).
   Odometry(const StereoCamera& camera, const FrontendConfig& config = {});
   TrackResult Track(const StereoFrame& frame);
+  /// Calibration health of the stereo pair so far (config.rectification; rectification.hpp):
+  /// the right images are corrected by it before anything else sees them.
+  const RectificationHealth& rectification() const { return rectification_.health(); }
 
  private:
   TrackResult StartSegment(const StereoFrame& frame, StereoFeatures features, TrackResult result);
@@ -64,6 +69,7 @@ class Odometry {
 
   StereoCamera camera_;
   FrontendConfig config_;
+  RectificationMonitor rectification_;
   std::optional<Keyframe> keyframe_;        ///< reference of the current segment; none when lost
   cv::Mat keyframe_left_, keyframe_right_;  ///< its images, for sub-pixel alignment
   std::optional<StampedPose> last_;         ///< last tracked frame

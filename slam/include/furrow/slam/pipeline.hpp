@@ -124,6 +124,8 @@ class Pipeline {
   /// Every detector result, one per keyframe (features dropped), for loop precision/recall.
   const std::vector<loop::LoopResult>& detections() const { return detections_; }
   const backend::PoseGraphOptimizer& optimizer() const { return *optimizer_; }
+  /// The stereo pair's calibration health as the frontend measures and corrects it.
+  const frontend::RectificationHealth& rectification() const { return odometry_->rectification(); }
   /// Summary of the last optimisation; nullopt when the graph was never optimised.
   const std::optional<backend::Summary>& last_summary() const { return last_summary_; }
   int optimisations() const { return optimisations_; }
