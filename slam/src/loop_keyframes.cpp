@@ -6,6 +6,7 @@
 
 #include "furrow/core/errors.hpp"
 #include "furrow/frontend/odometry.hpp"
+#include "furrow/frontend/rectification.hpp"
 #include "furrow/loop/detector.hpp"
 
 namespace furrow::slam {
@@ -70,15 +71,20 @@ std::vector<KeyframeRecord> GroundTruthKeyframes(const FrameSource& frames,
                                                  const frontend::FrontendConfig& config,
                                                  const ProgressFn& progress) {
   const std::vector<std::size_t> chosen = SelectByGroundTruth(gt, 0.5, 10.0);
+  // The odometry's calibration health, on these keyframes: the right images corrected as the
+  // frontend would.
+  frontend::RectificationMonitor rectification(frames.Camera(), config.rectification);
   std::vector<KeyframeRecord> out;
   for (std::size_t i : chosen) {
-    const StereoFrame frame = frames.Frame(i);
+    StereoFrame frame = frames.Frame(i);
+    frame.right = rectification.Correct(frame.right);
     KeyframeRecord kf;
     kf.id = static_cast<std::int64_t>(out.size());
     kf.frame_index = i;
     kf.t_s = frame.t_s;
     kf.T_w_c_gt = gt[i];
     kf.features = FrameFeatures(frame, frames.Camera(), config);
+    rectification.AddKeyframe(frame.left, frame.right, kf.features, static_cast<long>(i));
     out.push_back(std::move(kf));
     if (progress) progress(out.size(), chosen.size());
   }

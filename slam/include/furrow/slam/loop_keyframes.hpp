@@ -42,6 +42,8 @@ std::vector<KeyframeRecord> OdometryKeyframes(const FrameSource& frames,
 /// first covered frame starts). Frames without ground truth are skipped.
 std::vector<std::size_t> SelectByGroundTruth(const std::vector<std::optional<Pose>>& gt,
                                              double step_m, double step_deg);
+/// The features of those frames (0.5 m / 10 deg), their right images corrected for the stereo
+/// rectification residual as the odometry does (config.rectification, measured on them).
 std::vector<KeyframeRecord> GroundTruthKeyframes(const FrameSource& frames,
                                                  const std::vector<std::optional<Pose>>& gt,
                                                  const frontend::FrontendConfig& config,
