@@ -50,12 +50,19 @@ endfunction()
 
 # furrow_library(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...): one CMake library per module,
 # headers in <module>/include/furrow/<module>/.
+# -DFURROW_UNITY=ON compiles each library as a few unity sources (8 files each): the
+# sanitizer pass of `./furrow.sh test` uses it, a third less build time. Sources must therefore
+# not define the same name twice in their anonymous namespaces within one library.
+option(FURROW_UNITY "Unity build of the libraries (8 sources per batch)" OFF)
 function(furrow_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
   target_link_libraries(${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   furrow_target_settings(${name})
+  if(FURROW_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()
 
 # furrow_test(<name> SOURCES ... DEPS ... [LABEL unit|e2e] [PROCESSORS n] [ONE_PROCESS]): a GTest

@@ -1,4 +1,5 @@
 #include "furrow/eval/kitti_drift.hpp"
+#include "furrow/core/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,6 @@
 
 namespace furrow::eval {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 // The devkit's rotationError: acos of (trace - 1) / 2, clamped to [-1, 1].
 double RotationAngle(const Pose& error) {

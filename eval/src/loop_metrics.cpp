@@ -1,5 +1,6 @@
 // Loop-detection metrics against ground truth (loop_metrics.hpp).
 #include "furrow/eval/loop_metrics.hpp"
+#include "furrow/core/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +11,6 @@
 
 namespace furrow::eval {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 /// What a keyframe revisits (furrow::ClassifyRevisit, 3D distances): whether it revisits any
 /// older keyframe with ground truth, and the stamps of those seen the same way and the opposite

@@ -1,12 +1,11 @@
 #include "furrow/eval/metrics.hpp"
+#include "furrow/core/angles.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 namespace furrow::eval {
 namespace {
-
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 double Median(std::vector<double> values) {
   const std::size_t mid = values.size() / 2;

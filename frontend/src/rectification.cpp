@@ -1,6 +1,7 @@
 // Calibration health: the rectification residual of the right image, measured on keyframes and
 // corrected online (rectification.hpp).
 #include "furrow/frontend/rectification.hpp"
+#include "furrow/core/angles.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -13,8 +14,6 @@
 
 namespace furrow::frontend {
 namespace {
-
-constexpr double kRadToDeg = 57.29577951308232;
 
 /// The 2x3 map from ideal right pixels to actual ones (p_actual = A p_ideal + t).
 cv::Matx23d ForwardMap(const StereoCamera& camera, const RectificationResidual& r) {

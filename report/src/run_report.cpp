@@ -1,6 +1,7 @@
 // keyframes.csv, loops.csv, metrics.json, run.yaml and the final graph of `furrow run`
 // (run_report.hpp).
 #include "furrow/report/run_report.hpp"
+#include "furrow/core/angles.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -94,14 +95,13 @@ void WriteLedger(JsonWriter* json, const slam::Pipeline& pipeline, const RunInfo
 
 /// "calibration": the right camera's rectification residual as the frontend estimated it.
 void WriteRectification(JsonWriter* j, const frontend::RectificationHealth& h) {
-  constexpr double kDeg = 57.29577951308232;
   j->BeginObject("calibration");
   j->Integer("keyframes_measured", h.keyframes);
   j->Integer("vertical_disparities", h.points);
   j->Number("dy_px", h.estimate.dy_px);
   j->Number("dy_px_stddev", h.stddev.dy_px);
-  j->Number("roll_deg", h.estimate.roll_rad * kDeg);
-  j->Number("roll_deg_stddev", h.stddev.roll_rad * kDeg);
+  j->Number("roll_deg", h.estimate.roll_rad * kRadToDeg);
+  j->Number("roll_deg_stddev", h.stddev.roll_rad * kRadToDeg);
   j->Number("scale", h.estimate.scale);
   j->Number("scale_stddev", h.stddev.scale);
   j->Number("fit_rms_px", h.rms_px);

@@ -6,8 +6,6 @@
 namespace furrow::sim {
 namespace {
 
-constexpr float kPi = 3.14159265f;
-
 /// Scattered elliptical blobs (stones, clods, tufts) on a jittered grid: at most one per cell of
 /// size `cell` (m), present with probability `density`, radius in [r_min, r_max] m, albedo in
 /// [a_lo, a_hi]; with `relief` they are shaded as lumps lit from one side, with a cast shadow.
@@ -31,7 +29,7 @@ constexpr StoneLayer Layer(float cell, float density, float r_min, float r_max, 
           relief,
           1.0f / cell,
           0.5f * (a_lo + a_hi),
-          density * kPi * 0.78f * r * r / (cell * cell)};
+          density * kPiF * 0.78f * r * r / (cell * cell)};
 }
 
 constexpr StoneLayer kFineStones = Layer(0.07f, 0.45f, 0.005f, 0.016f, 0.52f, 0.78f, 0x1001);

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "furrow/core/angles.hpp"
 #include "furrow/core/errors.hpp"
 
 namespace furrow::sim {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kStep = 0.05;  // path sampling, metres
 
 double Deg(double d) {

@@ -6,6 +6,8 @@
 
 namespace furrow::sim {
 
+inline constexpr float kPiF = 3.14159265f;  ///< pi in the renderer's single precision
+
 struct Vec3 {
   float x = 0.0f, y = 0.0f, z = 0.0f;
 };

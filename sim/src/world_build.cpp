@@ -8,8 +8,6 @@
 namespace furrow::sim {
 namespace {
 
-constexpr float kPi = 3.14159265f;
-
 /// Orchard: rows of small trees along y in the crop area; alleys between them are the lanes.
 void AddOrchard(World* world) {
   const Layout& L = world->layout;
@@ -32,7 +30,7 @@ void AddScatter(World* world) {
   for (float x = L.lane_width_m; x < L.width_m - 1.0f; x += L.lane_width_m) {
     for (float y = rng.Uniform(2.0f, 6.0f); y < L.length_m - 2.0f; y += rng.Uniform(4.0f, 8.0f)) {
       const Vec3 c{x + rng.Uniform(-0.5f, 0.5f), y, 0.0f};
-      const float yaw = rng.Uniform(0.0f, kPi);
+      const float yaw = rng.Uniform(0.0f, kPiF);
       const std::uint32_t seed = rng.Next();
       switch (seed % 5u) {
         case 0: {
@@ -154,7 +152,7 @@ void AddTree(World* world, LayoutRng* rng, float x, float y, float height) {
                  height * (1.0f - 0.45f * s) + rng->Uniform(-0.2f, 0.05f) * height};
     const Vec3 radii{r * s, r * s * rng->Uniform(0.8f, 1.1f), 0.45f * height * s};
     world->objects.push_back(
-        MakeEllipsoid(c, radii, rng->Uniform(0.0f, kPi), Material::kFoliage, seed + 1 + i));
+        MakeEllipsoid(c, radii, rng->Uniform(0.0f, kPiF), Material::kFoliage, seed + 1 + i));
     world->objects.back().group = tag;
   }
 }
@@ -176,8 +174,8 @@ World BuildWorld(const SimConfig& config) {
     }
   }
   LayoutRng rng(world.seed ^ 0x50aU);
-  const float azimuth = rng.Uniform(110.0f, 250.0f) * kPi / 180.0f;  // from north, clockwise
-  const float elevation = 38.0f * kPi / 180.0f;
+  const float azimuth = rng.Uniform(110.0f, 250.0f) * kPiF / 180.0f;  // from north, clockwise
+  const float elevation = 38.0f * kPiF / 180.0f;
   world.sun = {std::sin(azimuth) * std::cos(elevation), std::cos(azimuth) * std::cos(elevation),
                std::sin(elevation)};
   AddSurroundings(&world);

@@ -9,8 +9,6 @@
 namespace furrow::sim {
 namespace {
 
-constexpr float kPi = 3.14159265f;
-
 /// Trees along a line from (x0, y0) to (x1, y1), one every `spacing` (jittered), some missing.
 void TreeLine(World* world, LayoutRng* rng, Vec3 a, Vec3 b, float spacing, float h_lo, float h_hi) {
   const Vec3 d = b - a;
@@ -27,9 +25,9 @@ void Farm(World* world, LayoutRng* rng, float x, float y) {
   std::vector<Primitive>& o = world->objects;
   const float yaw = rng->Uniform(-0.15f, 0.15f);
   o.push_back(
-      MakeBox({x, y, 3.5f}, {16.0f, 8.0f, 3.5f}, kPi / 2 + yaw, Material::kMetal, rng->Next()));
+      MakeBox({x, y, 3.5f}, {16.0f, 8.0f, 3.5f}, kPiF / 2 + yaw, Material::kMetal, rng->Next()));
   o.push_back(
-      MakeGable({x, y, 8.5f}, {16.5f, 8.6f, 1.5f}, kPi / 2 + yaw, Material::kRoof, rng->Next()));
+      MakeGable({x, y, 8.5f}, {16.5f, 8.6f, 1.5f}, kPiF / 2 + yaw, Material::kRoof, rng->Next()));
   const float hx = x + 6.0f, hy = y - 28.0f;
   o.push_back(MakeBox({hx, hy, 2.7f}, {6.0f, 4.5f, 2.7f}, yaw, Material::kBrick, rng->Next()));
   o.push_back(MakeGable({hx, hy, 7.0f}, {6.4f, 4.9f, 1.6f}, yaw, Material::kRoof, rng->Next()));
@@ -55,7 +53,7 @@ void PowerLine(World* world, LayoutRng* rng, float x, float y0, float y1) {
 
 void RoundBale(World* world, LayoutRng* rng, float x, float y, Material m) {
   world->objects.push_back(
-      MakeCylinder({x, y, 0.75f}, 0.75f, 0.6f, false, rng->Uniform(0.0f, kPi), m, rng->Next()));
+      MakeCylinder({x, y, 0.75f}, 0.75f, 0.6f, false, rng->Uniform(0.0f, kPiF), m, rng->Next()));
 }
 
 void Fence(World* world, LayoutRng* rng, float x, float y0, float y1) {
@@ -73,7 +71,7 @@ void Fence(World* world, LayoutRng* rng, float x, float y0, float y1) {
 
 void Trailer(World* world, LayoutRng* rng, float x, float y) {
   std::vector<Primitive>& o = world->objects;
-  const float yaw = rng->Uniform(0.0f, kPi);
+  const float yaw = rng->Uniform(0.0f, kPiF);
   const float c = std::cos(yaw), s = std::sin(yaw);
   o.push_back(MakeBox({x, y, 0.95f}, {2.2f, 1.0f, 0.12f}, yaw, Material::kWood, rng->Next()));
   o.push_back(MakeBox({x - 1.0f * s, y + 1.0f * c, 1.3f}, {2.2f, 0.03f, 0.3f}, yaw,
@@ -82,7 +80,7 @@ void Trailer(World* world, LayoutRng* rng, float x, float y) {
                       Material::kMetal, rng->Next()));
   for (float side : {-1.0f, 1.0f}) {
     o.push_back(MakeCylinder({x - side * 1.1f * s, y + side * 1.1f * c, 0.42f}, 0.42f, 0.12f, false,
-                             yaw + kPi / 2, Material::kStone, rng->Next()));
+                             yaw + kPiF / 2, Material::kStone, rng->Next()));
   }
   o.push_back(MakeBox({x + 2.9f * c, y + 2.9f * s, 0.7f}, {0.8f, 0.05f, 0.05f}, yaw,
                       Material::kMetal, rng->Next()));
@@ -137,7 +135,7 @@ void AddHeadlandObjects(World* world) {
     const Vec3 r{rng.Uniform(0.3f, 0.6f), rng.Uniform(0.3f, 0.5f), rng.Uniform(0.2f, 0.4f)};
     o.push_back(MakeEllipsoid(
         {-5.0f + rng.Uniform(-1.0f, 1.0f), 0.45f * L + rng.Uniform(-1.0f, 1.0f), 0.5f * r.z}, r,
-        rng.Uniform(0.0f, kPi), Material::kStone, rng.Next()));
+        rng.Uniform(0.0f, kPiF), Material::kStone, rng.Next()));
   }
 }
 

@@ -16,12 +16,13 @@
 namespace furrow::vocab {
 namespace {
 
-[[noreturn]] void Fail(const std::string& name, const std::string& key, const std::string& why) {
+[[noreturn]] void FailAtKey(const std::string& name, const std::string& key,
+                            const std::string& why) {
   throw InputError(name, key.empty() ? "" : "key " + key, why);
 }
 
 int Int(const cv::FileNode& n, const std::string& name, const std::string& key) {
-  if (n.empty() || !n.isInt()) Fail(name, key, n.empty() ? "missing" : "must be an integer");
+  if (n.empty() || !n.isInt()) FailAtKey(name, key, n.empty() ? "missing" : "must be an integer");
   return static_cast<int>(n);
 }
 
@@ -38,22 +39,23 @@ Descriptor ParseDescriptor(const std::string& text, const std::string& name,
     unsigned value = 0;
     const auto [next, ec] = std::from_chars(p, end, value);
     if (ec != std::errc() || (next != end && *next != ' '))
-      Fail(name, key, "descriptor byte is not an integer");
+      FailAtKey(name, key, "descriptor byte is not an integer");
     if (value > 255)
-      Fail(name, key,
-           "descriptor byte " + std::to_string(count) + " = " + std::to_string(value) +
-               " out of range 0..255");
-    if (count == kDescriptorBytes) Fail(name, key, "more than 32 descriptor bytes");
+      FailAtKey(name, key,
+                "descriptor byte " + std::to_string(count) + " = " + std::to_string(value) +
+                    " out of range 0..255");
+    if (count == kDescriptorBytes) FailAtKey(name, key, "more than 32 descriptor bytes");
     bytes[count++] = static_cast<std::uint8_t>(value);
     p = next;
   }
   if (count != kDescriptorBytes)
-    Fail(name, key, "expected 32 descriptor bytes, found " + std::to_string(count));
+    FailAtKey(name, key, "expected 32 descriptor bytes, found " + std::to_string(count));
   return DescriptorFromBytes(bytes);
 }
 
 void ReadNodes(const cv::FileNode& nodes, const std::string& name, VocabularyNodes* t) {
-  if (nodes.empty() || !nodes.isSeq()) Fail(name, "vocabulary.nodes", "missing or not a sequence");
+  if (nodes.empty() || !nodes.isSeq())
+    FailAtKey(name, "vocabulary.nodes", "missing or not a sequence");
   const std::size_t n = nodes.size() + 1;
   t->parent.assign(n, 0);
   t->descriptor.assign(n, Descriptor{});
@@ -66,21 +68,21 @@ void ReadNodes(const cv::FileNode& nodes, const std::string& name, VocabularyNod
     const int id = Int(node["nodeId"], name, key + ".nodeId");
     const int parent = Int(node["parentId"], name, key + ".parentId");
     if (id < 1 || static_cast<std::size_t>(id) >= n || seen[id]) {
-      Fail(name, key + ".nodeId",
-           "node id " + std::to_string(id) + " repeated or out of range 1.." +
-               std::to_string(n - 1));
+      FailAtKey(name, key + ".nodeId",
+                "node id " + std::to_string(id) + " repeated or out of range 1.." +
+                    std::to_string(n - 1));
     }
     if (parent < 0 || parent >= id) {
-      Fail(name, key + ".parentId",
-           "parent id " + std::to_string(parent) + " out of range (must be < node id " +
-               std::to_string(id) + ")");
+      FailAtKey(name, key + ".parentId",
+                "parent id " + std::to_string(parent) + " out of range (must be < node id " +
+                    std::to_string(id) + ")");
     }
     const cv::FileNode w = node["weight"], d = node["descriptor"];
     if (w.empty() || !(w.isReal() || w.isInt()) || !std::isfinite(static_cast<double>(w)) ||
         static_cast<double>(w) < 0) {
-      Fail(name, key + ".weight", "must be a finite number >= 0");
+      FailAtKey(name, key + ".weight", "must be a finite number >= 0");
     }
-    if (d.empty() || !d.isString()) Fail(name, key + ".descriptor", "missing or not a string");
+    if (d.empty() || !d.isString()) FailAtKey(name, key + ".descriptor", "missing or not a string");
     seen[id] = true;
     t->parent[id] = static_cast<NodeId>(parent);
     t->weight[id] = static_cast<double>(w);
@@ -90,7 +92,8 @@ void ReadNodes(const cv::FileNode& nodes, const std::string& name, VocabularyNod
 
 /// DBoW2 numbers words as leaves in node-id order; the file's list must say the same.
 void CheckWords(const cv::FileNode& words, const std::string& name, const VocabularyNodes& t) {
-  if (words.empty() || !words.isSeq()) Fail(name, "vocabulary.words", "missing or not a sequence");
+  if (words.empty() || !words.isSeq())
+    FailAtKey(name, "vocabulary.words", "missing or not a sequence");
   std::vector<int> children(t.parent.size(), 0);
   for (std::size_t i = 1; i < t.parent.size(); ++i)
     ++children[t.parent[i]];
@@ -99,9 +102,9 @@ void CheckWords(const cv::FileNode& words, const std::string& name, const Vocabu
     if (children[i] == 0) expected.push_back(static_cast<int>(i));
   }
   if (words.size() != expected.size()) {
-    Fail(name, "vocabulary.words",
-         std::to_string(words.size()) + " words listed, the tree has " +
-             std::to_string(expected.size()) + " leaves");
+    FailAtKey(name, "vocabulary.words",
+              std::to_string(words.size()) + " words listed, the tree has " +
+                  std::to_string(expected.size()) + " leaves");
   }
   std::size_t index = 0;
   for (auto it = words.begin(); it != words.end(); ++it, ++index) {
@@ -109,9 +112,9 @@ void CheckWords(const cv::FileNode& words, const std::string& name, const Vocabu
     const int word = Int((*it)["wordId"], name, key + ".wordId");
     const int node = Int((*it)["nodeId"], name, key + ".nodeId");
     if (word < 0 || static_cast<std::size_t>(word) >= expected.size() || expected[word] != node) {
-      Fail(name, key,
-           "word " + std::to_string(word) + " -> node " + std::to_string(node) +
-               " differs from DBoW2's numbering (leaves in node-id order)");
+      FailAtKey(name, key,
+                "word " + std::to_string(word) + " -> node " + std::to_string(node) +
+                    " differs from DBoW2's numbering (leaves in node-id order)");
     }
   }
 }
@@ -121,32 +124,32 @@ void CheckWords(const cv::FileNode& words, const std::string& name, const Vocabu
 Vocabulary ReadYamlVocabulary(const std::string& path) {
   cv::FileStorage fs;
   try {
-    if (!fs.open(path, cv::FileStorage::READ)) Fail(path, "", "cannot open");
+    if (!fs.open(path, cv::FileStorage::READ)) FailAtKey(path, "", "cannot open");
   } catch (const cv::Exception& e) {
     std::string why = e.msg;  // one line: OpenCV ends its message with a newline
     for (char& c : why)
       c = c == '\n' ? ' ' : c;
     while (!why.empty() && why.back() == ' ')
       why.pop_back();
-    Fail(path, "", "not a readable YAML/XML file: " + why);
+    FailAtKey(path, "", "not a readable YAML/XML file: " + why);
   }
   const cv::FileNode v = fs["vocabulary"];
-  if (v.empty() || !v.isMap()) Fail(path, "vocabulary", "missing");
+  if (v.empty() || !v.isMap()) FailAtKey(path, "vocabulary", "missing");
   VocabularyNodes t;
   t.params.k = Int(v["k"], path, "vocabulary.k");
   t.params.L = Int(v["L"], path, "vocabulary.L");
   const int s = Int(v["scoringType"], path, "vocabulary.scoringType");
   const int w = Int(v["weightingType"], path, "vocabulary.weightingType");
-  if (s < 0 || s > 5) Fail(path, "vocabulary.scoringType", "out of range 0..5");
-  if (w < 0 || w > 3) Fail(path, "vocabulary.weightingType", "out of range 0..3");
+  if (s < 0 || s > 5) FailAtKey(path, "vocabulary.scoringType", "out of range 0..5");
+  if (w < 0 || w > 3) FailAtKey(path, "vocabulary.weightingType", "out of range 0..3");
   t.params.scoring = static_cast<Scoring>(s);
   t.params.weighting = static_cast<Weighting>(w);
   ReadNodes(v["nodes"], path, &t);
   if (const auto issue = CheckTree(t)) {
-    Fail(path,
-         issue->node == 0 ? "vocabulary"
-                          : "vocabulary.nodes (nodeId " + std::to_string(issue->node) + ")",
-         issue->reason);
+    FailAtKey(path,
+              issue->node == 0 ? "vocabulary"
+                               : "vocabulary.nodes (nodeId " + std::to_string(issue->node) + ")",
+              issue->reason);
   }
   CheckWords(v["words"], path, t);
   return Vocabulary(std::move(t));

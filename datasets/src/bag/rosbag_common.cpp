@@ -5,12 +5,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "furrow/core/angles.hpp"
 #include "furrow/datasets/rosbag.hpp"
 
 namespace furrow::datasets {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kWgs84A = 6378137.0;                   // semi-major axis, metres
 constexpr double kWgs84F = 1.0 / 298.257223563;         // flattening
 constexpr double kWgs84E2 = kWgs84F * (2.0 - kWgs84F);  // first eccentricity squared
