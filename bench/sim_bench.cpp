@@ -1,7 +1,7 @@
 // furrow_sim_bench [--frames N] [--scenario S]: stereo pairs rendered per second by furrow::sim
-// at scale 0.5 and 1.0, with one thread and with two. Frames are spread over the default path
-// (field, headlands, turns). Prints wall-clock rates and, since a busy machine slows the wall
-// clock, the process CPU time per pair as well.
+// at scale 0.5 and 1.0, with one thread and with two, with the ideal and the realistic camera.
+// Frames are spread over the default path (field, headlands, turns). Prints wall-clock rates and,
+// since a busy machine slows the wall clock, the process CPU time per pair as well.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -19,8 +19,10 @@ double CpuSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-void Bench(furrow::sim::Scenario scenario, double scale, int threads, int frames) {
+void Bench(furrow::sim::Scenario scenario, furrow::sim::SensorPreset camera, double scale,
+           int threads, int frames) {
   furrow::sim::SimConfig config;
+  config.sensor = furrow::sim::PresetModel(camera);
   config.scenario = scenario;
   config.scale = scale;
   config.threads = threads;
@@ -35,10 +37,12 @@ void Bench(furrow::sim::Scenario scenario, double scale, int threads, int frames
   const double wall = rendering.ElapsedS();
   const double cpu = CpuSeconds() - cpu0;
   std::printf(
-      "%-11s scale %.1f (%4dx%-3d) %d thread%s: %6.1f stereo pairs/s (%5.1f ms CPU per "
+      "%-11s %-9s scale %.1f (%4dx%-3d) %d thread%s: %6.1f stereo pairs/s (%5.1f ms CPU per "
       "pair; world built in %.0f ms)\n",
-      furrow::sim::ScenarioName(scenario).c_str(), scale, sim.Camera().width, sim.Camera().height,
-      threads, threads == 1 ? " " : "s", frames / wall, 1e3 * cpu / frames, 1e3 * build_s);
+      furrow::sim::ScenarioName(scenario).c_str(),
+      furrow::NameOf(furrow::sim::kSensorPresetNames, camera), scale, sim.Camera().width,
+      sim.Camera().height, threads, threads == 1 ? " " : "s", frames / wall, 1e3 * cpu / frames,
+      1e3 * build_s);
 }
 
 }  // namespace
@@ -57,8 +61,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   for (double scale : {0.5, 1.0}) {
-    for (int threads : {1, 2})
-      Bench(*s, scale, threads, scale < 1.0 ? frames : frames / 2);
+    for (int threads : {1, 2}) {
+      for (auto camera : {furrow::sim::SensorPreset::kIdeal, furrow::sim::SensorPreset::kRealistic})
+        Bench(*s, camera, scale, threads, scale < 1.0 ? frames : frames / 2);
+    }
   }
   return 0;
 }

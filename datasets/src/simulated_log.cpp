@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <future>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -50,6 +51,23 @@ std::string FrameName(std::size_t i) {
   return name;
 }
 
+/// The camera options that regenerate `sensor`: --camera and a --sensor KEY=VALUE for each key
+/// off that preset, values as Parameters() writes them (they read back exactly).
+std::string CameraOptions(const sim::Simulator& simulator) {
+  const sim::SensorModel& model = simulator.config().sensor;
+  const sim::SensorPreset preset = sim::NearestPreset(model);
+  const sim::SensorModel base = sim::PresetModel(preset);
+  std::map<std::string, std::string> written;
+  for (const auto& [key, value] : simulator.Parameters())
+    written[key] = value;
+  std::string out = std::string(" --camera ") + NameOf(sim::kSensorPresetNames, preset);
+  for (const auto& f : sim::SensorModelFields()) {
+    if (f.get(model) != f.get(base))
+      out += " --sensor " + f.spec.key + "=" + written.at("sim." + f.spec.key);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string WorldYaml(const sim::Simulator& simulator) {
@@ -58,13 +76,16 @@ std::string WorldYaml(const sim::Simulator& simulator) {
   s << "# furrow simulate: every parameter of this synthetic world. The sim: section alone\n"
     << "# regenerates these images bit for bit:\n"
     << "#   furrow simulate -o DIR --scenario " << sim::ScenarioName(c.scenario) << " --seed "
-    << c.seed << " --scale " << c.scale << " --duration-s " << c.duration_s << " --noise "
-    << c.noise_sigma << " --exposure-jitter " << c.exposure_jitter;
+    << c.seed << " --scale " << c.scale << " --duration-s " << c.duration_s
+    << CameraOptions(simulator);
   if (c.blackout_duration_s > 0.0) {
     s << " --blackout-start-s " << c.blackout_start_s << " --blackout-duration-s "
       << c.blackout_duration_s;
   }
   s << "\n"
+    << "# calib.yaml holds the nominal calibration; the right camera is off it by the "
+       "rectification\n"
+    << "# residual right_dy_px, right_roll_deg, right_focal_mismatch (sim:).\n"
     << "# The other sections are derived from it, listed for reference.\n";
   std::string section;
   for (const auto& [key, value] : simulator.Parameters()) {

@@ -1,11 +1,10 @@
 #include "renderer.hpp"
 
 #include <algorithm>
-#include <thread>
-#include <vector>
 
 #include "ground.hpp"
 #include "primitives.hpp"
+#include "rows.hpp"
 #include "shading.hpp"
 #include "view.hpp"
 
@@ -16,7 +15,6 @@ constexpr std::uint32_t kSky = 0xffffffffU;
 constexpr std::uint32_t kGround = 0xfffffffeU;
 constexpr float kGroundFar = 6000.0f;  // metres; beyond, the ground is haze
 constexpr float kAmbient = 0.5f, kSunLight = 0.7f;
-constexpr int kRowChunk = 8;
 constexpr float kEdgeStep = 0.04f;  // radiance step (about 10 gray levels) worth antialiasing
 
 struct Sample {
@@ -78,24 +76,6 @@ Sample Trace(const World& w, const View& v, float u, float y) {
   if (id == kSky) return {SkyRadiance(w, Normalized(d), v.inv_fx), 0.0f, id};
   if (id == kGround) return {ShadeGround(w, v, d, t_best), t_best, id};
   return {ShadeObject(w, v, w.objects[id], d, hit), t_best, id};
-}
-
-/// Runs row(y) for every row, rows split over threads in interleaved chunks.
-template <class RowFn>
-void ForRows(int height, int threads, const RowFn& row) {
-  auto work = [&](int k) {
-    for (int y0 = k * kRowChunk; y0 < height; y0 += threads * kRowChunk) {
-      for (int y = y0; y < std::min(height, y0 + kRowChunk); ++y)
-        row(y);
-    }
-  };
-  if (threads <= 1) return work(0);
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k)
-    pool.emplace_back(work, k);
-  work(0);
-  for (std::thread& t : pool)
-    t.join();
 }
 
 /// Pass one: one ray through every pixel centre.

@@ -1,5 +1,6 @@
 # `furrow simulate` end to end: writes a complete furrow log that `furrow dataset info` reads,
-# refuses to overwrite images without --force, and regenerates byte-identical images.
+# refuses to overwrite images without --force, and regenerates byte-identical images, also from
+# the command line world.yaml records (with a camera model off its preset).
 #   cmake -DFURROW=path/to/furrow -DOUT=folder -P check_simulate.cmake
 function(run expect_code)
   execute_process(COMMAND ${FURROW} ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out
@@ -12,6 +13,29 @@ function(run expect_code)
 endfunction()
 
 file(REMOVE_RECURSE ${OUT})
+
+# The ideal camera with two keys changed: world.yaml's command line gives the same images.
+run(0 simulate -o ${OUT} --scale 0.25 --duration-s 0.5 --camera ideal --sensor vignetting=0.2
+    --sensor right_dy_px=0.7)
+file(READ ${OUT}/world.yaml world)
+foreach(key "camera: ideal" "vignetting: 0.2" "right_dy_px: 0.7" "exposure_ms: 0")
+  if(NOT world MATCHES "${key}")
+    message(FATAL_ERROR "world.yaml lacks '${key}'")
+  endif()
+endforeach()
+if(NOT world MATCHES "#   furrow simulate -o DIR ([^\n]*)\n")
+  message(FATAL_ERROR "world.yaml has no command line")
+endif()
+separate_arguments(again UNIX_COMMAND "${CMAKE_MATCH_1}")
+run(0 simulate -o ${OUT}_again ${again})
+foreach(f left/000004.png right/000004.png)
+  file(SHA256 ${OUT}/${f} first)
+  file(SHA256 ${OUT}_again/${f} second)
+  if(NOT first STREQUAL second)
+    message(FATAL_ERROR "world.yaml's command line (${again}) gave a different ${f}")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${OUT} ${OUT}_again)
 set(args simulate -o ${OUT} --scale 0.25 --duration-s 1 --seed 3 --noise 1 --exposure-jitter 0.05)
 run(0 ${args})
 if(NOT last_out MATCHES "10 stereo pairs 256x136")
@@ -32,7 +56,8 @@ if(NOT n EQUAL 10)
   message(FATAL_ERROR "times.txt has ${n} lines, expected 10")
 endif()
 file(READ ${OUT}/world.yaml world)
-foreach(key "seed: 3" "scale: 0.25" "scenario: field" "field_length_m:" "lanes_x_m:")
+foreach(key "seed: 3" "scale: 0.25" "scenario: field" "field_length_m:" "lanes_x_m:"
+           "camera: realistic" "noise_sigma: 1" "exposure_jitter: 0.05" "vignetting: 0.25")
   if(NOT world MATCHES "${key}")
     message(FATAL_ERROR "world.yaml lacks '${key}'")
   endif()

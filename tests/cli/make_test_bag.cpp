@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   }
   try {
     sim::SimConfig config;
+    config.sensor = sim::PresetModel(sim::SensorPreset::kIdeal);
     config.scale = 0.5;
     config.duration_s = argc == 3 ? std::atof(argv[2]) : 4.0;
     const sim::Simulator simulator(config);

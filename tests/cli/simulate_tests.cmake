@@ -11,3 +11,14 @@ add_test(NAME cli.simulate_writes_a_furrow_log
          COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow> -DOUT=${SIM_OUT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_simulate.cmake)
 set_tests_properties(cli.simulate_writes_a_furrow_log PROPERTIES LABELS unit)
+# The camera model: --camera names a preset, --sensor KEY=VALUE overrides one of its keys.
+furrow_cli_test(simulate_unknown_camera 2 ARGS simulate -o ${SIM_OUT}_cam --camera fisheye
+  ERR "fisheye" ERR_LINES 1)
+furrow_cli_test(simulate_unknown_sensor_key 2 ARGS simulate -o ${SIM_OUT}_key --sensor gamma=2
+  ERR "unknown key 'gamma'" ERR_LINES 1)
+furrow_cli_test(simulate_sensor_out_of_range 2 ARGS simulate -o ${SIM_OUT}_range
+  --sensor vignetting=2 ERR "--sensor vignetting: must be in" ERR_LINES 1)
+furrow_cli_test(simulate_sensor_not_a_number 2 ARGS simulate -o ${SIM_OUT}_nan
+  --sensor exposure_ms=fast ERR "--sensor exposure_ms: 'fast' is not a number" ERR_LINES 1)
+furrow_cli_test(simulate_sensor_without_value 2 ARGS simulate -o ${SIM_OUT}_eq --sensor vignetting
+  ERR "expected KEY=VALUE" ERR_LINES 1)

@@ -35,6 +35,7 @@ struct SimRun {
 struct Shared {
   sim::Simulator simulator{[] {
     sim::SimConfig c;
+    c.sensor = sim::PresetModel(sim::SensorPreset::kIdeal);
     c.scale = 0.25;
     c.duration_s = 3.0;
     c.threads = 1;

@@ -124,6 +124,7 @@ TEST(Realism, MidFieldPlacesLookMoreAlikeThanDifferentHeadlands) {
 
 TEST(Realism, TheDistinctiveControlIsLessAliased) {
   SimConfig c;
+  c.sensor = PresetModel(SensorPreset::kIdeal);
   c.scenario = Scenario::kDistinctive;
   c.scale = 0.5;
   c.duration_s = 30.0;

@@ -1,5 +1,6 @@
 // Shared simulator instances for the sim tests: building a world costs ~0.1 s, so each test
-// binary builds the default ones once. Tests use scale 0.5 and short runs to stay fast.
+// binary builds the default ones once. Tests use scale 0.5 and short runs to stay fast, and the
+// ideal camera (exact images: a projected world point lands where it was drawn).
 #pragma once
 
 #include <cmath>
@@ -12,12 +13,13 @@
 
 namespace furrow::sim::testing {
 
-/// The default field (or another scenario) at scale 0.5 with the full default path.
+/// The default field (or another scenario) at scale 0.5 with the full default path, ideal camera.
 inline const Simulator& Shared(Scenario scenario = Scenario::kField, double scale = 0.5) {
   static std::map<std::tuple<int, double>, std::unique_ptr<Simulator>> cache;
   auto& slot = cache[{static_cast<int>(scenario), scale}];
   if (!slot) {
     SimConfig config;
+    config.sensor = PresetModel(SensorPreset::kIdeal);
     config.scenario = scenario;
     config.scale = scale;
     slot = std::make_unique<Simulator>(config);

@@ -15,6 +15,7 @@ namespace {
 
 SimConfig Short(std::uint64_t seed = 1, int threads = 0) {
   SimConfig c;
+  c.sensor = PresetModel(SensorPreset::kIdeal);
   c.seed = seed;
   c.scale = 0.5;
   c.duration_s = 2.0;
@@ -42,8 +43,12 @@ TEST(SimConfig, RejectsOutOfRangeValues) {
   rejects([](SimConfig& c) { c.scale = 0.0; }, "scale");
   rejects([](SimConfig& c) { c.duration_s = 0.0; }, "duration_s");
   rejects([](SimConfig& c) { c.rate_hz = -10.0; }, "rate_hz");
-  rejects([](SimConfig& c) { c.noise_sigma = -1.0; }, "noise_sigma");
-  rejects([](SimConfig& c) { c.exposure_jitter = 2.0; }, "exposure_jitter");
+  rejects([](SimConfig& c) { c.sensor.noise_sigma = -1.0; }, "noise_sigma");
+  rejects([](SimConfig& c) { c.sensor.exposure_jitter = 2.0; }, "exposure_jitter");
+  rejects([](SimConfig& c) { c.sensor.vignetting = 0.95; }, "vignetting");
+  rejects([](SimConfig& c) { c.sensor.right_gain = 0.0; }, "right_gain");
+  rejects([](SimConfig& c) { c.sensor.right_dy_px = std::nan(""); }, "right_dy_px");
+  rejects([](SimConfig& c) { c.sensor.exposure_ms = 20.0, c.rate_hz = 100.0; }, "exposure_ms");
   rejects([](SimConfig& c) { c.threads = -1; }, "threads");
   EXPECT_NO_THROW(Validate(SimConfig{}));
   SimConfig bad;
@@ -134,8 +139,8 @@ TEST(Determinism, ConcurrentRenderCallsOnOneSimulatorAgree) {
 
 TEST(Determinism, SensorNoiseAndExposureAreSeededToo) {
   SimConfig c = Short();
-  c.noise_sigma = 2.0;
-  c.exposure_jitter = 0.1;
+  c.sensor.noise_sigma = 2.0;
+  c.sensor.exposure_jitter = 0.1;
   const Simulator a(c), b(c);
   const SimFrame fa = a.Render(3), fb = b.Render(3);
   EXPECT_TRUE(Same(fa.stereo.left, fb.stereo.left));
@@ -159,6 +164,10 @@ TEST(Simulator, ParametersDescribeEverything) {
   EXPECT_EQ(p.at("sim.scale"), "0.5");
   EXPECT_EQ(p.at("camera.fx"), "290.32");
   EXPECT_EQ(p.at("camera.frames"), "1800");
+  EXPECT_EQ(p.at("sim.camera"), "ideal");
+  for (const Field<SensorModel>& f : SensorModelFields())
+    EXPECT_EQ(p.count("sim." + f.spec.key), 1u) << f.spec.key;
+  EXPECT_EQ(p.at("sim.right_gain"), "1");
   for (const char* key : {"world.generator", "world.field_width_m", "world.row_period_m",
                           "world.sun_azimuth_deg", "world.objects", "path.lanes"}) {
     EXPECT_EQ(p.count(key), 1u) << key;

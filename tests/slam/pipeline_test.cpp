@@ -125,6 +125,7 @@ TEST(Verdict, ThresholdsAreRelativeAndAbsolute) {
 
 sim::SimConfig ShortLog(double duration_s) {
   sim::SimConfig c;
+  c.sensor = sim::PresetModel(sim::SensorPreset::kIdeal);
   c.scale = 0.25;
   c.duration_s = duration_s;
   c.threads = 1;

@@ -1,9 +1,12 @@
 // furrow::sim: a synthetic agricultural field seen by a rectified stereo camera on a tractor.
-// Input: a SimConfig (scenario, seed, image scale, sensor effects). Output, in memory only:
-// 8-bit rectified stereo pairs with the left depth image, and the exact ground truth T_w_c of the
-// left camera (x right, y down, z forward). World: x east, y north, z up, ground plane z = 0.
-// A ray caster shades world-coordinate textures, so projecting a world point with the ground
-// truth lands where it was drawn. Results are a pure function of the config (any thread count).
+// Input: a SimConfig (scenario, seed, image scale, camera model). Output, in memory only:
+// 8-bit stereo pairs with the left depth image, and the exact ground truth T_w_c of the left
+// camera (x right, y down, z forward) at the middle of each exposure. World: x east, y north,
+// z up, ground plane z = 0. A ray caster shades world-coordinate textures; the camera model
+// (sensor_model.hpp: noise, exposure, vignetting, motion blur, a rectification residual of the
+// right camera) acts on its radiance. With the ideal model, projecting a world point with the
+// ground truth lands where it was drawn. Results are a pure function of the config (any thread
+// count).
 #pragma once
 
 #include <cstdint>
@@ -15,6 +18,7 @@
 #include "furrow/core/enum_names.hpp"
 #include "furrow/core/frame.hpp"
 #include "furrow/core/stereo_camera.hpp"
+#include "furrow/sim/sensor_model.hpp"
 
 namespace furrow::sim {
 
@@ -33,16 +37,16 @@ struct SimConfig {
   double scale = 1.0;                    ///< image scale: 1 = 1024x544 (FieldSAFE), 0.5 = 512x272
   double duration_s = 180.0;             ///< length of the run, seconds
   double rate_hz = 10.0;                 ///< frame rate, Hz
-  double noise_sigma = 0.0;              ///< additive Gaussian sensor noise, gray levels
-  double exposure_jitter = 0.0;          ///< std. dev. of the per-frame log gain (0.05 ~ 5 %)
   double camera_height_m = 1.6;          ///< left camera above the ground, metres
   double camera_pitch_deg = 8.0;         ///< camera pitched down from horizontal, degrees
   double blackout_start_s = 0.0;         ///< frames with blackout_start_s <= t_s <
   double blackout_duration_s = 0.0;      ///< start + duration are black (a covered lens); 0: none
   int threads = 0;                       ///< render threads, 0 = all hardware threads
+  SensorModel sensor;                    ///< camera model; default: the realistic preset
 };
 
-/// Throws InputError (file "sim config", key = field name) for out-of-range values.
+/// Throws InputError (file "sim config", key = field name, a sensor key bare) for out-of-range
+/// values.
 void Validate(const SimConfig& config);
 
 struct SimFrame {
@@ -63,6 +67,8 @@ class Simulator {
   std::size_t size() const;  ///< number of frames
   SimFrame Render(std::size_t index) const;
   const Trajectory& GroundTruth() const;  ///< T_w_c of the left camera at every frame
+  /// The nominal (ideal) calibration, as calib.yaml holds it; the right image comes from a
+  /// camera off it by the model's rectification residual.
   const StereoCamera& Camera() const;
   const SimConfig& config() const;
   /// Top-down view of the world with the path (red) and start (green), BGR, north up.
