@@ -40,12 +40,11 @@ float Bilinear(const cv::Mat& image, float x, float y) {
 }
 
 /// Mean radiance over one half of the exposure: along the segment from (x, y) (the middle) to
-/// (x, y) - f (that half's end), at least one sample per pixel of length.
+/// (x, y) - f (that half's end), one sample per started pixel of length (a shorter one: its
+/// midpoint, bilinear).
 float AlongHalf(const cv::Mat& radiance, int x, int y, Flow f) {
-  const int n = std::min(kMaxHalfSamples, 1 + static_cast<int>(std::ceil(std::hypot(f.du, f.dv))));
-  if (n == 1)
-    return Bilinear(radiance, static_cast<float>(x) - 0.5f * f.du,
-                    static_cast<float>(y) - 0.5f * f.dv);
+  const float length = std::sqrt(f.du * f.du + f.dv * f.dv);
+  const int n = std::min(kMaxHalfSamples, 1 + static_cast<int>(length));
   float sum = 0.0f;
   for (int k = 0; k < n; ++k) {
     const float w = (static_cast<float>(k) + 0.5f) / static_cast<float>(n);
