@@ -5,7 +5,8 @@
 #                      loops, write furrow-demo/ (report.html, metrics.json, ...)
 #   ./furrow.sh test   install what is missing (also chromium, for the report's browser test),
 #                      build, run the whole test suite: the Release build's tests, then the unit
-#                      tests again under ASan + UBSan (Debug, benchmarks not built)
+#                      tests again under ASan + UBSan (Debug, unity build of the libraries,
+#                      benchmarks not built)
 #   ./furrow.sh build  install what is missing and build Release only
 # Installing is idempotent: packages already present are not touched, and nothing is printed.
 set -euo pipefail
@@ -50,7 +51,7 @@ run_tests() {
   echo "== Release tests"
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
   echo "== Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (Debug)"
-  configure "$ASAN_DIR" Debug -DFURROW_SANITIZE=ON -DFURROW_BUILD_BENCH=OFF
+  configure "$ASAN_DIR" Debug -DFURROW_SANITIZE=ON -DFURROW_BUILD_BENCH=OFF -DFURROW_UNITY=ON
   cmake --build "$ASAN_DIR" -j "$JOBS"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
     UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

@@ -8,7 +8,8 @@
 // rectification residual as the frontend estimated it.
 //   furrow_odometry_run LOG OUT.txt [--frames N] [OPTIONS]
 //   furrow_odometry_run sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] [OPTIONS]
-// OPTIONS: --seed N (simulator seed); --residual DY,ROLL_DEG,SCALE (resample every right image
+// OPTIONS: --seed N (simulator seed); --sensor KEY=VALUE (a simulator camera key, as furrow
+// simulate --sensor; realistic camera by default); --residual DY,ROLL_DEG,SCALE (resample every right image
 // with that rectification residual first: a miscalibrated rig); --no-correct (measure the
 // residual but do not correct it).
 #include <algorithm>
@@ -22,6 +23,8 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "furrow/core/errors.hpp"
 #include "furrow/core/stopwatch.hpp"
@@ -38,10 +41,20 @@ using furrow::StereoFrame;
 /// Frames from either a dataset folder or the simulator.
 class Source {
  public:
-  Source(const std::string& spec, std::uint64_t seed) {
+  Source(const std::string& spec, std::uint64_t seed,
+         const std::vector<std::pair<std::string, double>>& sensor) {
     if (spec.rfind("sim:", 0) == 0) {
       furrow::sim::SimConfig config;
       config.seed = seed;
+      for (const auto& [key, value] : sensor) {
+        bool known = false;
+        for (const auto& f : furrow::sim::SensorModelFields()) {
+          if (f.spec.key != key) continue;
+          f.set(config.sensor, value);
+          known = true;
+        }
+        if (!known) throw furrow::InputError("--sensor", key, "unknown key");
+      }
       std::string rest = spec.substr(4);
       const auto next = [&rest]() {
         const std::size_t colon = rest.find(':');
@@ -109,6 +122,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::optional<furrow::frontend::RectificationResidual> residual;
   bool correct = true;
+  std::vector<std::pair<std::string, double>> sensor;  ///< simulator camera keys overridden
 };
 
 /// The right image a rig with rectification residual `r` would have taken.
@@ -123,7 +137,7 @@ cv::Mat Miscalibrate(const cv::Mat& right, const furrow::StereoCamera& camera,
 }
 
 int Run(const std::string& spec, const std::string& out, const Options& options) {
-  const Source source(spec, options.seed);
+  const Source source(spec, options.seed, options.sensor);
   furrow::frontend::FrontendConfig config;
   config.rectification.correct = options.correct;
   furrow::frontend::Odometry odometry(source.Camera(), config);
@@ -177,7 +191,7 @@ int Run(const std::string& spec, const std::string& out, const Options& options)
 int main(int argc, char** argv) {
   const char* usage =
       "usage: furrow_odometry_run LOG|sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] "
-      "[--seed N] [--residual DY,ROLL_DEG,SCALE] [--no-correct]\n";
+      "[--seed N] [--sensor KEY=VALUE]... [--residual DY,ROLL_DEG,SCALE] [--no-correct]\n";
   if (argc < 3) {
     std::fprintf(stderr, "%s", usage);
     return 2;
@@ -199,6 +213,11 @@ int main(int argc, char** argv) {
         }
         r.roll_rad = roll_deg * M_PI / 180.0;
         options.residual = r;
+      } else if (arg == "--sensor" && has_value) {
+        const std::string kv = argv[++i];
+        const std::size_t eq = kv.find('=');
+        if (eq == std::string::npos) throw furrow::InputError("--sensor", "", "expected KEY=VALUE");
+        options.sensor.emplace_back(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
       } else if (arg == "--no-correct") {
         options.correct = false;
       } else {

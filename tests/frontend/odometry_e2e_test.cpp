@@ -73,9 +73,6 @@ double EdgeNees(const OdometryEdge& edge, const Trajectory& truth,
 
 SimRun RunSimulator(sim::Scenario scenario, double scale) {
   sim::SimConfig config;
-  // Ideal camera until the frontend corrects the rectification online: with the realistic
-  // default the distinctive run drifts 0.65 deg/100 m (> 0.5) with edge NEES 21 (> 15).
-  config.sensor = sim::PresetModel(sim::SensorPreset::kIdeal);
   config.scenario = scenario;
   config.scale = scale;
   config.threads = 1;  // one core per test: ctest -j runs the tests side by side

@@ -24,9 +24,6 @@ const vocab::Vocabulary& Vocabulary() {
 
 sim::SimConfig Field(double duration_s) {
   sim::SimConfig c;
-  // Ideal camera until the frontend corrects the rectification online: with the realistic
-  // default the 180 s field's odometry drifts 1.44 deg/100 m (> 0.5) with edge NEES 17 (> 15).
-  c.sensor = sim::PresetModel(sim::SensorPreset::kIdeal);
   c.scale = 0.5;
   c.duration_s = duration_s;
   c.threads = 1;  // one core per test: ctest -j runs the tests side by side
