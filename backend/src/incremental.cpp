@@ -67,6 +67,17 @@ std::int64_t PoseGraphOptimizer::AddEdge(std::int64_t a, std::int64_t b, const P
   return edge.id;
 }
 
+void PoseGraphOptimizer::RemoveEdge(std::int64_t edge_id) {
+  auto& edges = graph_.edges;
+  const auto it = std::find_if(edges.begin(), edges.end(),
+                               [edge_id](const PoseGraphEdge& e) { return e.id == edge_id; });
+  if (it == edges.end()) {
+    throw InputError(kSource, "edge " + std::to_string(edge_id), "no such edge");
+  }
+  edges.erase(it);
+  rejected_.erase(edge_id);
+}
+
 Summary PoseGraphOptimizer::Optimize() {
   BackendConfig config = config_;
   if (!solved_.empty()) {

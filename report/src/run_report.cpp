@@ -75,6 +75,7 @@ void WriteLedger(JsonWriter* json, const slam::Pipeline& pipeline, const RunInfo
     json->Number("match_t_s", c.result.match_t_s);
     json->String("decision", ToString(c.decision));
     json->String("reason", c.reason);
+    json->Bool("injected", c.injected);
     json->String("verdict", e ? e->verdict : "unknown");
     json->Number("ate_with", e ? std::optional<double>(e->ate_with) : std::nullopt);
     json->Number("ate_without", e ? std::optional<double>(e->ate_without) : std::nullopt);
@@ -125,11 +126,19 @@ int AcceptedLoops(const slam::Pipeline& pipeline) {
 int RejectedLoops(const slam::Pipeline& pipeline) {
   int n = 0;
   for (const slam::LoopCandidate& c : pipeline.loops()) {
-    n += (c.decision == slam::LoopDecision::kRejectedOdometry ||
+    n += (c.decision == slam::LoopDecision::kRejectedConsistency ||
+          c.decision == slam::LoopDecision::kRejectedOdometry ||
           c.decision == slam::LoopDecision::kRejectedBackend)
              ? 1
              : 0;
   }
+  return n;
+}
+
+int InjectedLoops(const slam::Pipeline& pipeline, bool accepted_only) {
+  int n = 0;
+  for (const slam::LoopCandidate& c : pipeline.loops())
+    n += c.injected && (!accepted_only || c.decision == slam::LoopDecision::kAccepted) ? 1 : 0;
   return n;
 }
 
@@ -171,7 +180,8 @@ std::string KeyframesCsv(const slam::Pipeline& pipeline) {
 
 std::string LoopsCsv(const slam::Pipeline& pipeline, const RunInfo& info) {
   std::ostringstream s;
-  s << "query_id,match_id,query_t_s,match_t_s,detector_status,decision,reason,inliers,rms_px,"
+  s << "query_id,match_id,query_t_s,match_t_s,detector_status,injected,revisit_event,decision,"
+       "reason,inliers,rms_px,"
        "tx,ty,tz,qx,qy,qz,qw,chi2,correction_m,correction_deg,gt_distance_m,"
        "translation_error_m,rotation_error_deg,correct,ate_with_m,ate_without_m,verdict\n";
   const std::vector<slam::LoopCandidate>& loops = pipeline.loops();
@@ -179,10 +189,11 @@ std::string LoopsCsv(const slam::Pipeline& pipeline, const RunInfo& info) {
     const slam::LoopCandidate& c = loops[i];
     const loop::LoopResult& r = c.result;
     s << r.query_id << "," << r.match_id << "," << Csv(r.query_t_s) << "," << Csv(r.match_t_s)
-      << "," << loop::ToString(r.status) << "," << ToString(c.decision) << "," << CsvText(c.reason)
-      << "," << r.inliers << "," << Csv(r.rms_px) << ","
-      << (r.has_pose ? PoseCsv(r.T_m_q) : std::string(",,,,,,")) << "," << Csv(c.chi2) << ","
-      << Csv(c.correction_m) << "," << Csv(c.correction_deg) << ",";
+      << "," << loop::ToString(r.status) << "," << (c.injected ? 1 : 0) << ","
+      << (c.revisit_event >= 0 ? std::to_string(c.revisit_event) : std::string()) << ","
+      << ToString(c.decision) << "," << CsvText(c.reason) << "," << r.inliers << ","
+      << Csv(r.rms_px) << "," << (r.has_pose ? PoseCsv(r.T_m_q) : std::string(",,,,,,")) << ","
+      << Csv(c.chi2) << "," << Csv(c.correction_m) << "," << Csv(c.correction_deg) << ",";
     const slam::LedgerEntry* e = FindEntry(info, i);
     if (e && e->check.evaluated) {
       s << Csv(e->check.gt_distance_m) << "," << Csv(e->check.translation_error_m) << ","
@@ -217,6 +228,8 @@ std::string MetricsJson(const slam::Pipeline& pipeline, const RunInfo& info) {
   j.Integer("loop_candidates", static_cast<long long>(pipeline.loops().size()));
   j.Integer("loops_accepted", AcceptedLoops(pipeline));
   j.Integer("loops_rejected", RejectedLoops(pipeline));
+  j.Integer("loops_injected", InjectedLoops(pipeline, false));
+  j.Integer("loops_injected_accepted", InjectedLoops(pipeline, true));
   j.Integer("optimisations", pipeline.optimisations());
   j.String("alignment", info.alignment);
   j.Bool("ground_truth_positions_only", info.gt_positions_only);

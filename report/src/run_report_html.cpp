@@ -305,7 +305,8 @@ void MetricsTable(std::ostringstream& h, const slam::RunEvaluation& e,
     << "</td></tr>\n</tbody></table>\n";
 }
 
-/// The ledger: loops with a pose (accepted or rejected by the odometry check or the backend),
+/// The ledger: loops with a pose (accepted, or rejected by the consistency test, the odometry
+/// evidence or the backend; injected false loops marked),
 /// or, with `geometry_failed`, the candidates the geometric check refused.
 void LedgerTable(std::ostringstream& h, const slam::Pipeline& pipeline, const RunInfo& info,
                  bool geometry_failed) {
@@ -329,6 +330,7 @@ void LedgerTable(std::ostringstream& h, const slam::Pipeline& pipeline, const Ru
     h << "<tr class=\"" << ToString(c.decision) << "\"><td>" << c.result.query_id << "</td><td>"
       << c.result.match_id << "</td><td>" << Cell(c.result.query_t_s, 2) << "</td><td>"
       << Cell(c.result.match_t_s, 2) << "</td><td>" << ToString(c.decision)
+      << (c.injected ? " (injected)" : "")
       << "</td><td style=\"color:" << VerdictColour(verdict, true) << "\">" << verdict
       << "</td><td>" << (e ? Cell(e->ate_with, 4) : "&ndash;") << "</td><td>"
       << (e ? Cell(e->ate_without, 4) : "&ndash;") << "</td><td>" << Cell(c.correction_m, 3)
@@ -344,7 +346,7 @@ constexpr const char* kStyle =
 h1{font-size:22px}h2{font-size:17px;margin-top:28px;border-bottom:1px solid #ddd}
 table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ddd;padding:3px 7px;
 text-align:right}td:last-child{text-align:left}th{background:#f2f2f2;cursor:pointer}
-tr.rejected_odometry,tr.rejected_backend,tr.rejected_geometry{color:#777}
+tr.rejected_consistency,tr.rejected_odometry,tr.rejected_backend,tr.rejected_geometry{color:#777}
 pre{background:#f7f7f7;padding:10px;font-size:12px;overflow:auto;max-height:420px}
 .summary td{text-align:left}svg{display:block;margin:8px 0})";
 

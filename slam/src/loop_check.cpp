@@ -9,10 +9,6 @@
 #include "furrow/core/errors.hpp"
 
 namespace furrow::slam {
-namespace {
-
-/// Inverse of a symmetric positive (semi-)definite information matrix; eigenvalues are floored
-/// at 1e-12 of the largest so that a rank-deficient one gives a large, finite covariance.
 Matrix6d CovarianceOf(const Matrix6d& information) {
   const Matrix6d sym = 0.5 * (information + information.transpose());
   Eigen::SelfAdjointEigenSolver<Matrix6d> eig(sym);
@@ -22,8 +18,6 @@ Matrix6d CovarianceOf(const Matrix6d& information) {
     values(i) = 1.0 / std::max(values(i), floor);
   return eig.eigenvectors() * values.asDiagonal() * eig.eigenvectors().transpose();
 }
-
-}  // namespace
 
 std::pair<Pose, Matrix6d> ComposeOdometry(
     const std::vector<std::optional<frontend::OdometryEdge>>& edges, std::int64_t m,
@@ -60,13 +54,19 @@ LoopCheck CheckLoopWithOdometry(const std::vector<std::optional<frontend::Odomet
   out.correction_deg = e.tail<3>().norm() * 180.0 / M_PI;
   for (std::int64_t k = m + 1; k <= q; ++k)
     out.path_m += edges[static_cast<std::size_t>(k)]->T_prev_cur.translation().norm();
-  const double sigma_t = config.drift_allowance_pct / 100.0 * out.path_m;
-  const double sigma_r = config.drift_allowance_deg_per_100m * M_PI / 180.0 * out.path_m / 100.0;
-  Matrix6d S = cov_odo + CovarianceOf(information);
+  out.error = e;
+  out.covariance = cov_odo + CovarianceOf(information);
+  out.chi2 = DriftChi2(out, config.drift_allowance_pct, config.drift_allowance_deg_per_100m);
+  return out;
+}
+
+double DriftChi2(const LoopCheck& check, double pct, double deg_per_100m) {
+  const double sigma_t = pct / 100.0 * check.path_m;
+  const double sigma_r = deg_per_100m * M_PI / 180.0 * check.path_m / 100.0;
+  Matrix6d S = check.covariance;
   S.diagonal().head<3>().array() += sigma_t * sigma_t;
   S.diagonal().tail<3>().array() += sigma_r * sigma_r;
-  out.chi2 = e.dot(S.ldlt().solve(e));
-  return out;
+  return check.error.dot(S.ldlt().solve(check.error));
 }
 
 }  // namespace furrow::slam

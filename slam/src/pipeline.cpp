@@ -32,6 +32,8 @@ const char* ToString(LoopDecision decision) {
       return "accepted";
     case LoopDecision::kRejectedGeometry:
       return "rejected_geometry";
+    case LoopDecision::kRejectedConsistency:
+      return "rejected_consistency";
     case LoopDecision::kRejectedOdometry:
       return "rejected_odometry";
     case LoopDecision::kRejectedBackend:
@@ -42,7 +44,7 @@ const char* ToString(LoopDecision decision) {
 
 Pipeline::Pipeline(const StereoCamera& camera, const vocab::Vocabulary* vocabulary,
                    const PipelineSettings& settings)
-    : camera_(camera), settings_(settings) {
+    : camera_(camera), settings_(settings), consistency_(settings.pipeline.max_clique_expansions) {
   settings_.loop.geometry.scale_factor = settings_.frontend.orb.scale_factor;
   odometry_ = std::make_unique<frontend::Odometry>(camera_, settings_.frontend);
   if (settings_.pipeline.loops) {
@@ -107,6 +109,7 @@ void Pipeline::AddKeyframe(frontend::TrackResult& r, std::size_t frame_index) {
   node.stereo_points = static_cast<int>(kf.features.points_c.size());
   keyframes_.push_back(node);
   edges_.push_back(r.edge);
+  odometry_prefix_.Add(kf.id, kf.segment, kf.T_w_c, r.edge);
   current_keyframe_ = kf.id;
   optimizer_->AddNode(kf.id, kf.T_w_c);
   if (r.edge) {
@@ -142,27 +145,100 @@ void Pipeline::HandleLoop(const loop::LoopResult& result) {
     loops_.push_back(std::move(c));
     return;
   }
-  const std::int64_t m = result.match_id, q = result.query_id;
-  const KeyframeNode& km = keyframes_[static_cast<std::size_t>(m)];
-  const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(q)];
-  if (km.segment == kq.segment) {
-    const LoopCheck check =
-        CheckLoopWithOdometry(edges_, m, q, result.T_m_q, result.information, settings_.pipeline);
-    c.chi2 = check.chi2;
-    c.correction_m = check.correction_m;
-    c.correction_deg = check.correction_deg;
-    if (!(c.chi2 <= settings_.pipeline.loop_chi2)) {
+  c.decision = LoopDecision::kRejectedConsistency;
+  if (result.query_t_s - last_verified_t_s_ > settings_.pipeline.revisit_gap_s) ++revisit_events_;
+  last_verified_t_s_ = result.query_t_s;
+  c.revisit_event = revisit_events_ - 1;
+  const Stopwatch watch;
+  // Injection: the k-th verified loop gets a twin when floor((k + 1) f) > floor(k f), so that
+  // exactly the fraction f of them has one; the side alternates from one event to the next.
+  const double f = settings_.pipeline.inject_false_loops;
+  const bool inject = std::floor((verified_ + 1) * f) > std::floor(verified_ * f);
+  ++verified_;
+  LoopCandidate twin = c;
+  AddVerified(std::move(c));
+  if (inject) {
+    const double side = twin.revisit_event % 2 == 0 ? 1.0 : -1.0;
+    twin.injected = true;
+    twin.result.T_m_q = Pose(Eigen::Quaterniond::Identity(),
+                             Eigen::Vector3d(side * settings_.pipeline.false_loop_offset_m, 0, 0)) *
+                        twin.result.T_m_q;
+    AddVerified(std::move(twin));
+  }
+  const bool changed = ApplyDecisions();
+  timer_.Add("loop_decision", watch.ElapsedMs());
+  if (changed) Optimise();
+}
+
+void Pipeline::AddVerified(LoopCandidate c) {
+  const loop::LoopResult& r = c.result;
+  std::optional<LoopCheck> check;
+  if (odometry_prefix_.Segment(r.match_id) == odometry_prefix_.Segment(r.query_id)) {
+    check = CheckLoopWithOdometry(edges_, r.match_id, r.query_id, r.T_m_q, r.information,
+                                  settings_.pipeline);
+    c.correction_m = check->correction_m;
+    c.correction_deg = check->correction_deg;
+  }
+  const LoopMeasurement loop{r.match_id, r.query_id, r.T_m_q, r.information};
+  std::vector<bool> consistent(node_loop_.size());
+  for (std::size_t i = 0; i < node_loop_.size(); ++i) {
+    const loop::LoopResult& o = loops_[node_loop_[i]].result;
+    const std::optional<double> chi2 =
+        PairwiseChi2(odometry_prefix_, {o.match_id, o.query_id, o.T_m_q, o.information}, loop,
+                     settings_.pipeline);
+    consistent[i] = !chi2 || *chi2 <= settings_.pipeline.consistency_chi2;
+  }
+  consistency_.Add(consistent, check ? check->chi2 : 0.0);
+  node_loop_.push_back(loops_.size());
+  node_check_.push_back(check);
+  loops_.push_back(std::move(c));
+  base_reason_.resize(loops_.size());
+}
+
+bool Pipeline::ApplyDecisions() {
+  std::vector<const LoopCheck*> kept;
+  for (std::size_t i = 0; i < node_loop_.size(); ++i)
+    if (consistency_.Kept(i) && node_check_[i]) kept.push_back(&*node_check_[i]);
+  const DriftAllowance drift = ObservedDrift(kept, settings_.pipeline);
+  const std::string of_kept = " of the " + std::to_string(consistency_.KeptSize()) + " kept loops";
+  bool changed = false;
+  for (std::size_t i = 0; i < node_loop_.size(); ++i) {
+    LoopCandidate& c = loops_[node_loop_[i]];
+    const std::optional<LoopCheck>& check = node_check_[i];
+    if (check) c.chi2 = DriftChi2(*check, drift.pct, drift.deg_per_100m);
+    const std::string neighbours = std::to_string(consistency_.KeptNeighbours(i)) + of_kept;
+    if (!consistency_.Kept(i)) {
+      c.decision = LoopDecision::kRejectedConsistency;
+      c.reason = "inconsistent with the other loops: consistent with " + neighbours;
+    } else if (check && !(c.chi2 <= settings_.pipeline.odometry_chi2)) {
       c.decision = LoopDecision::kRejectedOdometry;
-      c.reason = "odometry check: chi2 " + Fixed(c.chi2, 1) + " > " +
-                 Fixed(settings_.pipeline.loop_chi2, 2) + " (correction " +
-                 Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
-      loops_.push_back(std::move(c));
-      return;
+      c.reason = "off the drift its consistent set shows: odometry chi2 " + Fixed(c.chi2, 1) +
+                 " > " + Fixed(settings_.pipeline.odometry_chi2, 2) + " with " +
+                 Fixed(drift.pct, 2) + " % drift (correction " + Fixed(c.correction_m, 3) + " m, " +
+                 Fixed(c.correction_deg, 2) + " deg)";
+    } else {
+      std::string& base = base_reason_[node_loop_[i]];
+      base = "kept: consistent with " + neighbours +
+             (check ? "; odometry chi2 " + Fixed(c.chi2, 2) + " with " + Fixed(drift.pct, 2) +
+                          " % drift"
+                    : std::string("; joins tracking segments (no odometry between)"));
+      if (c.edge_id < 0) {
+        const loop::LoopResult& r = c.result;
+        c.edge_id =
+            optimizer_->AddEdge(r.match_id, r.query_id, r.T_m_q, r.information, EdgeKind::kLoop);
+        changed = true;
+      } else if (c.decision == LoopDecision::kAccepted) {
+        c.reason = base + ", kept by the backend";
+      }
+      continue;
+    }
+    if (c.edge_id >= 0) {
+      optimizer_->RemoveEdge(c.edge_id);
+      c.edge_id = -1;
+      changed = true;
     }
   }
-  c.edge_id = optimizer_->AddEdge(m, q, result.T_m_q, result.information, EdgeKind::kLoop);
-  loops_.push_back(std::move(c));
-  Optimise();
+  return changed;
 }
 
 void Pipeline::Optimise() {
@@ -189,13 +265,7 @@ void Pipeline::UpdateDecisions() {
       continue;
     }
     c.decision = LoopDecision::kAccepted;
-    const KeyframeNode& km = keyframes_[static_cast<std::size_t>(c.result.match_id)];
-    const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(c.result.query_id)];
-    c.reason = std::isfinite(c.chi2)
-                   ? "odometry check chi2 " + Fixed(c.chi2, 2) +
-                         " <= " + Fixed(settings_.pipeline.loop_chi2, 2) + ", kept by the backend"
-                   : "connects tracking segments " + std::to_string(km.segment) + " and " +
-                         std::to_string(kq.segment) + " (no odometry to check against)";
+    c.reason = base_reason_[static_cast<std::size_t>(&c - loops_.data())] + ", kept by the backend";
   }
 }
 

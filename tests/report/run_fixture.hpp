@@ -1,7 +1,7 @@
 // The two short simulated runs the `furrow run` output tests share (3 s at scale 0.25, rendered
 // once for the RunReport suite): loops off with one unreadable frame, and loops on with the
 // shipped vocabulary and a loop detector relaxed so that the short straight log closes loops
-// between nearby keyframes. Both evaluated against the simulator's truth; the RunInfo carries
+// between nearby keyframes, half of its verified loops given an injected aliased twin. Both evaluated against the simulator's truth; the RunInfo carries
 // user-controlled strings with every character HTML must escape.
 #pragma once
 
@@ -78,6 +78,7 @@ class RunReport : public ::testing::Test {
     on.loop.geometry.ratio = 0.8;
     on.loop.geometry.min_matches = 8;
     on.loop.geometry.min_inliers = 8;
+    on.pipeline.inject_false_loops = 0.5;  // the outputs mark injected loops
     shared_->off.pipeline = std::make_unique<slam::Pipeline>(simulator.Camera(), nullptr, off);
     shared_->on.pipeline =
         std::make_unique<slam::Pipeline>(simulator.Camera(), &shared_->vocabulary, on);

@@ -30,6 +30,8 @@ TEST_F(RunReport, TheRunsAreWhatTheTestsAssume) {
   EXPECT_GE(on.loops().size(), 1u) << "the relaxed detector closed no loop: loops.csv untested";
   EXPECT_GE(AcceptedLoops(on), 1);
   EXPECT_LT(AcceptedLoops(on), static_cast<int>(on.loops().size()));  // some failed geometry
+  EXPECT_GE(InjectedLoops(on, false), 1);
+  EXPECT_EQ(InjectedLoops(on, true), 0);
 }
 
 TEST_F(RunReport, Counters) {
@@ -44,7 +46,8 @@ TEST_F(RunReport, Counters) {
     int accepted = 0, rejected = 0;
     for (const slam::LoopCandidate& c : p.loops()) {
       accepted += c.decision == slam::LoopDecision::kAccepted;
-      rejected += c.decision == slam::LoopDecision::kRejectedOdometry ||
+      rejected += c.decision == slam::LoopDecision::kRejectedConsistency ||
+                  c.decision == slam::LoopDecision::kRejectedOdometry ||
                   c.decision == slam::LoopDecision::kRejectedBackend;
     }
     EXPECT_EQ(AcceptedLoops(p), accepted);
@@ -94,9 +97,10 @@ TEST_F(RunReport, LoopsCsvHasTheDocumentedColumnsAndOneRowPerCandidate) {
     auto col = Columns(rows[0]);
     // README "furrow run writes": decision and reason, relative pose, chi2 against the
     // odometry, error versus ground truth, ATE with and without it, verdict.
-    for (const char* name : {"query_id", "match_id", "decision", "reason", "tx", "ty", "tz", "qx",
-                             "qy", "qz", "qw", "chi2", "translation_error_m", "rotation_error_deg",
-                             "ate_with_m", "ate_without_m", "verdict"})
+    for (const char* name : {"query_id", "match_id", "injected", "revisit_event", "decision",
+                             "reason", "tx", "ty", "tz", "qx", "qy", "qz", "qw", "chi2",
+                             "translation_error_m", "rotation_error_deg", "ate_with_m",
+                             "ate_without_m", "verdict"})
       ASSERT_EQ(col.count(name), 1u) << name;
     const slam::RunEvaluation& ev = *run->info.evaluation;
     for (std::size_t i = 0; i < p.loops().size(); ++i) {
@@ -106,6 +110,9 @@ TEST_F(RunReport, LoopsCsvHasTheDocumentedColumnsAndOneRowPerCandidate) {
       EXPECT_EQ(row[col["query_id"]], std::to_string(c.result.query_id));
       EXPECT_EQ(row[col["match_id"]], std::to_string(c.result.match_id));
       EXPECT_EQ(row[col["decision"]], slam::ToString(c.decision));
+      EXPECT_EQ(row[col["injected"]], c.injected ? "1" : "0");
+      EXPECT_EQ(row[col["revisit_event"]],
+                c.revisit_event >= 0 ? std::to_string(c.revisit_event) : "");
       EXPECT_EQ(row[col["reason"]], c.reason);
       EXPECT_EQ(row[col["tx"]].empty(), !c.result.has_pose);
       if (c.result.has_pose) {
@@ -147,6 +154,8 @@ TEST_F(RunReport, MetricsJsonHasTheKeysCheckMetricsRequires) {
       EXPECT_EQ(j->Find("loops_enabled").boolean, p.settings().pipeline.loops);
       EXPECT_EQ(j->Find("loop_candidates").number, static_cast<double>(p.loops().size()));
       EXPECT_EQ(j->Find("loops_accepted").number, AcceptedLoops(p));
+      EXPECT_EQ(j->Find("loops_injected").number, InjectedLoops(p, false));
+      EXPECT_EQ(j->Find("loops_injected_accepted").number, InjectedLoops(p, true));
       EXPECT_EQ(j->Find("realtime_factor").number, RealtimeFactor(info));
       EXPECT_EQ(j->Find("peak_memory_mb").number, 123.0);
       ASSERT_EQ(j->Find("warnings").array.size(), 1u);
@@ -159,7 +168,8 @@ TEST_F(RunReport, MetricsJsonHasTheKeysCheckMetricsRequires) {
       ASSERT_EQ(ledger->array.size(), with_pose);
       for (const Json& entry : ledger->array) {
         for (const char* key :
-             {"query", "match", "verdict", "ate_with", "ate_without", "decision", "reason"})
+             {"query", "match", "verdict", "ate_with", "ate_without", "decision", "reason",
+              "injected"})
           EXPECT_TRUE(entry.Has(key)) << key;
         EXPECT_EQ(entry.Find("verdict").string == "unknown", !info.evaluation);
       }

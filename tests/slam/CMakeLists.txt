@@ -1,7 +1,7 @@
 # The pipeline of `furrow run`: unit tests (short simulated logs) and end-to-end accuracy tests
 # on the simulated field at half scale (label e2e).
 furrow_test(furrow_slam_tests
-  SOURCES pipeline_test.cpp
+  SOURCES pipeline_test.cpp loop_consistency_test.cpp
   DEPS furrow_slam furrow_sim)
 target_compile_definitions(furrow_slam_tests PRIVATE
   FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")

@@ -98,17 +98,17 @@ TEST(LoopCheck, ATrueLoopPassesAndAFalseOneOnAShortChainFails) {
   for (int k = 1; k <= 20; ++k)
     T_true = T_true * Perturbed(edges[k]->T_prev_cur, 0.01, 0.001, rng);
   const LoopCheck ok = CheckLoopWithOdometry(edges, 0, 20, T_true, loop_info, config);
-  EXPECT_LT(ok.chi2, config.loop_chi2);
+  EXPECT_LT(ok.chi2, config.odometry_chi2);
   EXPECT_GT(ok.path_m, 15.0);
   EXPECT_LT(ok.path_m, 25.0);
   // An aliased crop row: the match is one row (0.75 m) to the side of where it should be.
   const Pose shifted = Pose(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.75, 0, 0)) * T_true;
   const LoopCheck bad = CheckLoopWithOdometry(edges, 0, 20, shifted, loop_info, config);
-  EXPECT_GT(bad.chi2, config.loop_chi2);
+  EXPECT_GT(bad.chi2, config.odometry_chi2);
   EXPECT_NEAR(bad.correction_m, 0.75, 0.15);
   // The drift allowance makes the check lenient in proportion to the path.
   config.drift_allowance_pct = 10.0;
-  EXPECT_LT(CheckLoopWithOdometry(edges, 0, 20, shifted, loop_info, config).chi2, config.loop_chi2);
+  EXPECT_LT(CheckLoopWithOdometry(edges, 0, 20, shifted, loop_info, config).chi2, config.odometry_chi2);
 }
 
 TEST(Verdict, ThresholdsAreRelativeAndAbsolute) {

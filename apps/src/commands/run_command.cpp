@@ -43,7 +43,7 @@ struct RunArgs {
   std::string align = eval::AlignmentModeName(eval::EvalConfig{}.alignment);
   datasets::BagTopics bag;  ///< --left, --right, --left-info, --right-info, --gt-topic
   bool no_loops = false, strict = false;
-  std::optional<double> max_ate, max_drift_pct;
+  std::optional<double> max_ate, max_drift_pct, inject_false_loops;
   std::optional<int> min_loops;
   std::string command_line;
 };
@@ -83,6 +83,15 @@ Prepared Prepare(const RunArgs& args) {
   Prepared p;
   p.config = args.config.empty() ? config::FurrowConfig{} : config::LoadConfig(args.config);
   if (args.no_loops) p.config.pipeline.loops = false;
+  if (args.inject_false_loops) {
+    if (!(*args.inject_false_loops >= 0.0 && *args.inject_false_loops <= 1.0)) {
+      throw InputError("--inject-false-loops", "", "must be a fraction in [0, 1]");
+    }
+    if (!p.config.pipeline.loops) {
+      throw InputError("--inject-false-loops", "", "needs loops on (not with --no-loops)");
+    }
+    p.config.pipeline.inject_false_loops = *args.inject_false_loops;
+  }
   p.eval.alignment = ParseName("--align", "alignment", eval::kAlignmentModeNames, args.align);
   if (args.max_ate && !(*args.max_ate > 0.0)) {
     throw InputError("--max-ate", "", "must be positive, metres");
@@ -304,6 +313,10 @@ void PrintSummary(const slam::Pipeline& pipeline, const report::RunInfo& info,
       report::Segments(pipeline), pipeline.keyframes().size(), report::LengthM(pipeline, info));
   std::printf("loops: %zu candidates verified, %d accepted, %d rejected\n", pipeline.loops().size(),
               report::AcceptedLoops(pipeline), report::RejectedLoops(pipeline));
+  if (pipeline.settings().pipeline.inject_false_loops > 0.0) {
+    std::printf("false loops injected: %d, of which accepted %d\n",
+                report::InjectedLoops(pipeline, false), report::InjectedLoops(pipeline, true));
+  }
   if (info.evaluation) {
     const slam::RunEvaluation& e = *info.evaluation;
     std::printf("ATE (%s): odometry %s -> with loops %s\n", info.alignment.c_str(),
@@ -460,6 +473,9 @@ Runner AddRunCommand(CLI::App& app, int argc, char** argv) {
   sub->add_option("--max-drift-pct", args->max_drift_pct,
                   "Exit 3 when the loop-corrected KITTI drift exceeds this, percent");
   sub->add_option("--min-loops", args->min_loops, "Exit 3 when fewer loops than this are accepted");
+  sub->add_option("--inject-false-loops", args->inject_false_loops,
+                  "Robustness experiment: give this fraction of the verified loops an aliased twin "
+                  "one crop row (pipeline.false_loop_offset_m) to the side, marked in the outputs");
   return [args]() { return RunCommand(*args); };
 }
 

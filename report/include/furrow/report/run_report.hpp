@@ -38,8 +38,10 @@ int Segments(const slam::Pipeline& pipeline);
 std::size_t TrackedFrames(const slam::Pipeline& pipeline);
 std::size_t LostFrames(const slam::Pipeline& pipeline);
 int AcceptedLoops(const slam::Pipeline& pipeline);
-/// Loops with a pose that were not accepted (odometry check or backend).
+/// Loops with a pose that were not accepted (consistency, odometry evidence or backend).
 int RejectedLoops(const slam::Pipeline& pipeline);
+/// Loops injected by inject_false_loops (only those accepted, with `accepted_only`).
+int InjectedLoops(const slam::Pipeline& pipeline, bool accepted_only);
 /// Ground-truth length when known, else the odometry's, metres.
 double LengthM(const slam::Pipeline& pipeline, const RunInfo& info);
 double RealtimeFactor(const RunInfo& info);

@@ -1,12 +1,15 @@
 // furrow::slam::Pipeline: the whole system of ARCHITECTURE.md "Data flow", one frame at a time.
 // Frontend odometry -> keyframes -> loop detector -> pose graph (backend). Every keyframe is a
-// node, every odometry edge carries the frontend's information; a loop the detector verifies is
-// checked against the odometry between its keyframes (loop_check.hpp: chi-square, loop_chi2)
-// when both lie in one tracking segment, then added as a loop edge and the graph re-optimised
-// warm-started (the backend may still reject it as an outlier). Rejected loops stay in loops()
-// with their reason. Segments after a tracking loss stay apart until a loop connects them.
-// Streaming: Feed() each frame (FeedGap() for one that could not be read), read Trajectory() at
-// any time; Finish() runs the final optimisation. Synchronous, no I/O, deterministic.
+// node, every odometry edge carries the frontend's information; the loops the detector verifies
+// are kept when they belong to the largest mutually consistent set (loop_consistency.hpp: the
+// decision rule, with the odometry as drift-adaptive evidence), and the kept ones are loop edges
+// of the graph, re-optimised warm-started (the backend's GNC may still reject one). Loops move in
+// and out of the kept set as evidence arrives; Finish() leaves the final decision. Rejected loops
+// stay in loops() with their reason. PipelineConfig::inject_false_loops adds aliased twins of
+// verified loops (marked `injected`), a robustness experiment. Segments after a tracking loss stay
+// apart until a loop connects them. Streaming: Feed() each frame (FeedGap() for one that could not
+// be read), read Trajectory() at any time; Finish() runs the final optimisation. Synchronous, no
+// I/O, deterministic.
 #pragma once
 
 #include <cstdint>
@@ -27,6 +30,7 @@
 #include "furrow/loop/result.hpp"
 #include "furrow/slam/config.hpp"
 #include "furrow/slam/loop_check.hpp"
+#include "furrow/slam/loop_consistency.hpp"
 #include "furrow/vocab/vocabulary.hpp"
 
 namespace furrow::loop {
@@ -65,12 +69,14 @@ struct KeyframeNode {
 };
 
 enum class LoopDecision {
-  kAccepted,          ///< an edge of the final solution
-  kRejectedGeometry,  ///< the detector's geometric check failed (no pose)
-  kRejectedOdometry,  ///< chi-square test against the odometry failed; never in the graph
-  kRejectedBackend,   ///< in the graph, left out by the backend's outlier rejection
+  kAccepted,             ///< an edge of the final solution
+  kRejectedGeometry,     ///< the detector's geometric check failed (no pose)
+  kRejectedConsistency,  ///< not in the largest mutually consistent set of loops
+  kRejectedOdometry,     ///< kept, but far off the drift its consistent set shows (evidence)
+  kRejectedBackend,      ///< in the graph, left out by the backend's outlier rejection
 };
-/// "accepted", "rejected_geometry", "rejected_odometry", "rejected_backend".
+/// "accepted", "rejected_geometry", "rejected_consistency", "rejected_odometry",
+/// "rejected_backend".
 const char* ToString(LoopDecision decision);
 
 /// A loop candidate that reached the geometric check (LOOP_DETECTED or
@@ -78,9 +84,11 @@ const char* ToString(LoopDecision decision);
 struct LoopCandidate {
   loop::LoopResult result;  ///< the detector's output (features dropped)
   LoopDecision decision = LoopDecision::kRejectedGeometry;
-  std::string reason;  ///< one line: why rejected, or how accepted
-  /// Odometry check: squared Mahalanobis distance of the correction; NaN when not checked
-  /// (no pose, or the two keyframes in different segments).
+  std::string reason;      ///< one line: why rejected, or how accepted
+  bool injected = false;   ///< an aliased twin made by inject_false_loops, not the detector's
+  int revisit_event = -1;  ///< verified loops of one revisit event share this (0, 1, ...)
+  /// Odometry check: squared Mahalanobis distance of the correction with the drift allowance
+  /// of the last decision; NaN when not checked (no pose, or the keyframes in two segments).
   double chi2 = std::numeric_limits<double>::quiet_NaN();
   /// The correction the loop implies: T_m_q measured vs composed from the odometry (same
   /// segment only), translation m and rotation deg; NaN when not defined.
@@ -137,6 +145,11 @@ class Pipeline {
  private:
   void AddKeyframe(frontend::TrackResult& r, std::size_t frame_index);
   void HandleLoop(const loop::LoopResult& result);
+  /// A verified loop with a pose: into loops() and the consistency graph.
+  void AddVerified(LoopCandidate c);
+  /// The kept set into the graph (edges added, removed), each loop's decision; optimises when
+  /// the edges changed. Returns whether the edges changed (then Optimise()).
+  bool ApplyDecisions();
   /// Runs the optimiser warm-started, keeps its solution, updates the loops' decisions.
   void Optimise();
   void UpdateDecisions();
@@ -151,6 +164,14 @@ class Pipeline {
   std::vector<std::optional<frontend::OdometryEdge>> edges_;  ///< by cur_id
   std::vector<LoopCandidate> loops_;
   std::vector<loop::LoopResult> detections_;
+  OdometryPrefix odometry_prefix_;
+  ConsistencyGraph consistency_;
+  std::vector<std::size_t> node_loop_;                ///< consistency node -> loops_ index
+  std::vector<std::optional<LoopCheck>> node_check_;  ///< its odometry check (one segment)
+  std::vector<std::string> base_reason_;              ///< by loops_ index: the decision's reason
+  int verified_ = 0;                                  ///< the detector's verified loops so far
+  int revisit_events_ = 0;
+  double last_verified_t_s_ = -1e300;
   std::map<std::int64_t, Pose> solution_;  ///< keyframe poses of the last optimisation
   std::optional<backend::Summary> last_summary_;
   int optimisations_ = 0;
