@@ -48,3 +48,9 @@ if(FURROW_HAVE_ROSBAG)
   target_link_libraries(furrow_bag_bench PRIVATE furrow_datasets furrow_rosbag_deps opencv_core)
   furrow_target_settings(furrow_bag_bench)
 endif()
+
+# furrow_loop_decision_bench [--loops N] [--alias-every K]: time to decide on a new verified loop
+# (consistency with every earlier one, kept set, drift evidence) at N loops, one core.
+add_executable(furrow_loop_decision_bench loop_decision_bench.cpp)
+target_link_libraries(furrow_loop_decision_bench PRIVATE furrow_slam)
+furrow_target_settings(furrow_loop_decision_bench)

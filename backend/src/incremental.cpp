@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "furrow/backend/backend.hpp"
@@ -65,6 +66,12 @@ std::int64_t PoseGraphOptimizer::AddEdge(std::int64_t a, std::int64_t b, const P
   edge.kind = kind;
   graph_.edges.push_back(edge);
   return edge.id;
+}
+
+void PoseGraphOptimizer::ScaleInformation(EdgeKind kind, double factor) {
+  FURROW_CHECK(factor > 0.0 && std::isfinite(factor), "information scale must be positive");
+  for (PoseGraphEdge& e : graph_.edges)
+    if (e.kind == kind) e.information *= factor;
 }
 
 void PoseGraphOptimizer::RemoveEdge(std::int64_t edge_id) {

@@ -34,24 +34,17 @@ void AddDrift(double path_m, const PipelineConfig& config, Matrix6d* cov) {
   cov->diagonal().tail<3>().array() += sigma_r * sigma_r;
 }
 
-/// A loop with its left covariance, possibly reversed (q -> m).
-struct Oriented {
-  std::int64_t m = 0, q = 0;
-  Pose T_m_q;
-  Matrix6d covariance;
-};
-
-Oriented Reversed(const Oriented& l) {
+PreparedLoop Reversed(const PreparedLoop& l) {
   const Pose T_q_m = l.T_m_q.Inverse();
-  return {l.q, l.m, T_q_m, Transformed(T_q_m, l.covariance)};
+  return {l.query, l.match, T_q_m, Transformed(T_q_m, l.covariance)};
 }
 
 /// E = Z_a^-1 O(m_a -> m_b) Z_b O(q_b -> q_a); the left perturbations of the four factors
 /// add up as xi_E = xi_1 + Ad(F_1) xi_2 + Ad(F_1 F_2) xi_3 + Ad(F_1 F_2 F_3) xi_4.
-double CycleChi2(const OdometryPrefix& odometry, const Oriented& a, const Oriented& b,
+double CycleChi2(const OdometryPrefix& odometry, const PreparedLoop& a, const PreparedLoop& b,
                  const PipelineConfig& config) {
-  OdometryPrefix::Stretch sm = odometry.Between(a.m, b.m);
-  OdometryPrefix::Stretch sq = odometry.Between(b.q, a.q);
+  OdometryPrefix::Stretch sm = odometry.Between(a.match, b.match);
+  OdometryPrefix::Stretch sq = odometry.Between(b.query, a.query);
   AddDrift(sm.path_m, config, &sm.covariance);
   AddDrift(sq.path_m, config, &sq.covariance);
   Pose P = a.T_m_q.Inverse();
@@ -187,17 +180,19 @@ OdometryPrefix::Stretch OdometryPrefix::Between(std::int64_t a, std::int64_t b) 
   return s;
 }
 
-std::optional<double> PairwiseChi2(const OdometryPrefix& odometry, const LoopMeasurement& a,
-                                   const LoopMeasurement& b, const PipelineConfig& config) {
-  const Oriented oa{a.match, a.query, a.T_m_q, LeftCovariance(a.T_m_q, a.information)};
-  const Oriented ob{b.match, b.query, b.T_m_q, LeftCovariance(b.T_m_q, b.information)};
-  const auto testable = [&](const Oriented& x, const Oriented& y) {
-    return odometry.Segment(x.m) == odometry.Segment(y.m) &&
-           odometry.Segment(x.q) == odometry.Segment(y.q);
+PreparedLoop Prepare(const LoopMeasurement& loop) {
+  return {loop.match, loop.query, loop.T_m_q, LeftCovariance(loop.T_m_q, loop.information)};
+}
+
+std::optional<double> PairwiseChi2(const OdometryPrefix& odometry, const PreparedLoop& a,
+                                   const PreparedLoop& b, const PipelineConfig& config) {
+  const auto testable = [&](const PreparedLoop& x, const PreparedLoop& y) {
+    return odometry.Segment(x.match) == odometry.Segment(y.match) &&
+           odometry.Segment(x.query) == odometry.Segment(y.query);
   };
-  if (testable(oa, ob)) return CycleChi2(odometry, oa, ob, config);
-  const Oriented rb = Reversed(ob);
-  if (testable(oa, rb)) return CycleChi2(odometry, oa, rb, config);
+  if (testable(a, b)) return CycleChi2(odometry, a, b, config);
+  const PreparedLoop rb = Reversed(b);
+  if (testable(a, rb)) return CycleChi2(odometry, a, rb, config);
   return std::nullopt;
 }
 
@@ -213,8 +208,10 @@ void ConsistencyGraph::Add(const std::vector<bool>& consistent, double score) {
     if (!consistent[i]) continue;
     Set(row, i);
     Set(adjacency_[i], n);
+    ++degree_[i];
   }
   adjacency_.push_back(row);
+  degree_.push_back(Count(row));
   score_.push_back(std::isfinite(score) ? score : 0.0);
 
   if (Subset(kept_, row)) {  // the maximum grows by one at most: this is it
@@ -222,7 +219,14 @@ void ConsistencyGraph::Add(const std::vector<bool>& consistent, double score) {
     ++kept_size_;
     return;
   }
+  // A greedy clique first (candidates by decreasing degree, O(n) words), then branch and bound
+  // for a larger one within the budget.
   CliqueSearch search{adjacency_, max_expansions_, kept_size_ > 0 ? kept_size_ - 1 : 0, {}, {}};
+  const std::vector<std::size_t> greedy = GreedyClique(row);
+  if (greedy.size() >= search.need) {
+    search.best = greedy;
+    search.need = greedy.size() + 1;
+  }
   search.Expand(row);
   if (search.best.empty() && kept_size_ > 1) return;
   Bits challenger(words, 0);
@@ -234,6 +238,23 @@ void ConsistencyGraph::Add(const std::vector<bool>& consistent, double score) {
     kept_ = challenger;
     kept_size_ = size;
   }
+}
+
+std::vector<std::size_t> ConsistencyGraph::GreedyClique(const Bits& candidates) const {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < adjacency_.size(); ++i)
+    if (Test(candidates, i)) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(),
+                   [this](std::size_t a, std::size_t b) { return degree_[a] > degree_[b]; });
+  std::vector<std::size_t> clique;
+  Bits open = candidates;
+  for (const std::size_t v : order) {
+    if (!Test(open, v)) continue;
+    clique.push_back(v);
+    for (std::size_t w = 0; w < open.size(); ++w)
+      open[w] &= adjacency_[v][w];
+  }
+  return clique;
 }
 
 double ConsistencyGraph::Score(const Bits& set) const {
@@ -256,6 +277,23 @@ std::vector<std::size_t> ConsistencyGraph::KeptNodes() const {
 
 std::size_t ConsistencyGraph::KeptNeighbours(std::size_t node) const {
   return Count(And(kept_, adjacency_.at(node)));
+}
+
+LoopCheck CheckLoop(const OdometryPrefix& odometry, const LoopMeasurement& loop,
+                    const PipelineConfig& config) {
+  const OdometryPrefix::Stretch s = odometry.Between(loop.match, loop.query);
+  // Left perturbation xi = Ad(T) J delta of the frontend tangent delta (LeftCovariance).
+  Matrix6d J = Matrix6d::Identity();
+  J.block<3, 3>(0, 0) = s.T_a_b.rotation().transpose();
+  const Matrix6d A = (s.T_a_b.Adjoint() * J).inverse();
+  LoopCheck out;
+  out.error = frontend::TangentError(s.T_a_b, loop.T_m_q);
+  out.correction_m = out.error.head<3>().norm();
+  out.correction_deg = out.error.tail<3>().norm() * 180.0 / M_PI;
+  out.path_m = s.path_m;
+  out.covariance = A * s.covariance * A.transpose() + CovarianceOf(loop.information);
+  out.chi2 = DriftChi2(out, config.drift_allowance_pct, config.drift_allowance_deg_per_100m);
+  return out;
 }
 
 DriftAllowance ObservedDrift(const std::vector<const LoopCheck*>& kept,

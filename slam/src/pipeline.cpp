@@ -44,7 +44,7 @@ const char* ToString(LoopDecision decision) {
 
 Pipeline::Pipeline(const StereoCamera& camera, const vocab::Vocabulary* vocabulary,
                    const PipelineSettings& settings)
-    : camera_(camera), settings_(settings), consistency_(settings.pipeline.max_clique_expansions) {
+    : camera_(camera), settings_(settings), acceptance_(settings.pipeline) {
   settings_.loop.geometry.scale_factor = settings_.frontend.orb.scale_factor;
   odometry_ = std::make_unique<frontend::Odometry>(camera_, settings_.frontend);
   if (settings_.pipeline.loops) {
@@ -108,13 +108,12 @@ void Pipeline::AddKeyframe(frontend::TrackResult& r, std::size_t frame_index) {
   node.T_w_c_odometry = kf.T_w_c;
   node.stereo_points = static_cast<int>(kf.features.points_c.size());
   keyframes_.push_back(node);
-  edges_.push_back(r.edge);
-  odometry_prefix_.Add(kf.id, kf.segment, kf.T_w_c, r.edge);
+  acceptance_.AddKeyframe(kf.id, kf.segment, kf.T_w_c, r.edge);
   current_keyframe_ = kf.id;
   optimizer_->AddNode(kf.id, kf.T_w_c);
   if (r.edge) {
-    optimizer_->AddEdge(r.edge->prev_id, r.edge->cur_id, r.edge->T_prev_cur, r.edge->information,
-                        EdgeKind::kOdometry);
+    optimizer_->AddEdge(r.edge->prev_id, r.edge->cur_id, r.edge->T_prev_cur,
+                        odometry_scale_ * r.edge->information, EdgeKind::kOdometry);
   }
   if (!detector_) return;
   const Stopwatch watch;
@@ -172,56 +171,41 @@ void Pipeline::HandleLoop(const loop::LoopResult& result) {
 
 void Pipeline::AddVerified(LoopCandidate c) {
   const loop::LoopResult& r = c.result;
-  std::optional<LoopCheck> check;
-  if (odometry_prefix_.Segment(r.match_id) == odometry_prefix_.Segment(r.query_id)) {
-    check = CheckLoopWithOdometry(edges_, r.match_id, r.query_id, r.T_m_q, r.information,
-                                  settings_.pipeline);
+  const std::size_t node = acceptance_.AddLoop({r.match_id, r.query_id, r.T_m_q, r.information});
+  const std::optional<LoopCheck>& check = acceptance_.loops()[node].check;
+  if (check) {
     c.correction_m = check->correction_m;
     c.correction_deg = check->correction_deg;
   }
-  const LoopMeasurement loop{r.match_id, r.query_id, r.T_m_q, r.information};
-  std::vector<bool> consistent(node_loop_.size());
-  for (std::size_t i = 0; i < node_loop_.size(); ++i) {
-    const loop::LoopResult& o = loops_[node_loop_[i]].result;
-    const std::optional<double> chi2 =
-        PairwiseChi2(odometry_prefix_, {o.match_id, o.query_id, o.T_m_q, o.information}, loop,
-                     settings_.pipeline);
-    consistent[i] = !chi2 || *chi2 <= settings_.pipeline.consistency_chi2;
-  }
-  consistency_.Add(consistent, check ? check->chi2 : 0.0);
   node_loop_.push_back(loops_.size());
-  node_check_.push_back(check);
   loops_.push_back(std::move(c));
   base_reason_.resize(loops_.size());
 }
 
 bool Pipeline::ApplyDecisions() {
-  std::vector<const LoopCheck*> kept;
-  for (std::size_t i = 0; i < node_loop_.size(); ++i)
-    if (consistency_.Kept(i) && node_check_[i]) kept.push_back(&*node_check_[i]);
-  const DriftAllowance drift = ObservedDrift(kept, settings_.pipeline);
-  const std::string of_kept = " of the " + std::to_string(consistency_.KeptSize()) + " kept loops";
+  acceptance_.Decide();
+  const DriftAllowance& drift = acceptance_.drift();
+  const std::string of_kept = " of the " + std::to_string(acceptance_.kept()) + " kept loops";
+  const std::string with_drift = " with " + Fixed(drift.pct, 2) + " % drift";
   bool changed = false;
   for (std::size_t i = 0; i < node_loop_.size(); ++i) {
     LoopCandidate& c = loops_[node_loop_[i]];
-    const std::optional<LoopCheck>& check = node_check_[i];
-    if (check) c.chi2 = DriftChi2(*check, drift.pct, drift.deg_per_100m);
-    const std::string neighbours = std::to_string(consistency_.KeptNeighbours(i)) + of_kept;
-    if (!consistency_.Kept(i)) {
+    const LoopAcceptance::LoopState& s = acceptance_.loops()[i];
+    c.chi2 = s.chi2;
+    const std::string neighbours = std::to_string(s.kept_neighbours) + of_kept;
+    if (s.verdict == LoopAcceptance::Verdict::kInconsistent) {
       c.decision = LoopDecision::kRejectedConsistency;
       c.reason = "inconsistent with the other loops: consistent with " + neighbours;
-    } else if (check && !(c.chi2 <= settings_.pipeline.odometry_chi2)) {
+    } else if (s.verdict == LoopAcceptance::Verdict::kOffDrift) {
       c.decision = LoopDecision::kRejectedOdometry;
       c.reason = "off the drift its consistent set shows: odometry chi2 " + Fixed(c.chi2, 1) +
-                 " > " + Fixed(settings_.pipeline.odometry_chi2, 2) + " with " +
-                 Fixed(drift.pct, 2) + " % drift (correction " + Fixed(c.correction_m, 3) + " m, " +
-                 Fixed(c.correction_deg, 2) + " deg)";
+                 " > " + Fixed(settings_.pipeline.odometry_chi2, 2) + with_drift + " (correction " +
+                 Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
     } else {
       std::string& base = base_reason_[node_loop_[i]];
       base = "kept: consistent with " + neighbours +
-             (check ? "; odometry chi2 " + Fixed(c.chi2, 2) + " with " + Fixed(drift.pct, 2) +
-                          " % drift"
-                    : std::string("; joins tracking segments (no odometry between)"));
+             (s.check ? "; odometry chi2 " + Fixed(c.chi2, 2) + with_drift
+                      : std::string("; joins tracking segments (no odometry between)"));
       if (c.edge_id < 0) {
         const loop::LoopResult& r = c.result;
         c.edge_id =
@@ -237,6 +221,13 @@ bool Pipeline::ApplyDecisions() {
       c.edge_id = -1;
       changed = true;
     }
+  }
+  // Rule 5: the odometry information follows the drift the kept loops show (10 % hysteresis).
+  const double scale = acceptance_.odometry_scale();
+  if (std::abs(std::log(scale / odometry_scale_)) >= std::log(1.1)) {
+    optimizer_->ScaleInformation(EdgeKind::kOdometry, scale / odometry_scale_);
+    odometry_scale_ = scale;
+    changed = true;
   }
   return changed;
 }

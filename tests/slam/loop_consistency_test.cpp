@@ -34,7 +34,8 @@ Drive MakeDrive(int n, double yaw_bias_rad, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
   Drive d;
-  const Pose step = Pose::Exp((Vector6d() << 0.0, 0.0, 0.5, 0.0, 2.0 * M_PI / 200.0, 0.0).finished());
+  const Pose step =
+      Pose::Exp((Vector6d() << 0.0, 0.0, 0.5, 0.0, 2.0 * M_PI / 200.0, 0.0).finished());
   d.truth.push_back(Pose::Identity());
   d.edges.emplace_back();
   d.prefix.Add(0, 0, Pose::Identity(), std::nullopt);
@@ -81,6 +82,15 @@ TEST(OdometryPrefix, StretchIsTheComposedOdometryWithItsCovariance) {
     const Matrix6d left = T.Adjoint() * J * cov * J.transpose() * T.Adjoint().transpose();
     EXPECT_LT((left - s.covariance).norm(), 1e-3 * left.norm()) << a << " -> " << b;
   }
+  // The O(1) odometry check is the composed one.
+  const LoopMeasurement loop{4, 50, d.truth[4].Inverse() * d.truth[50], Information(0.01, 0.002)};
+  const PipelineConfig config;
+  const LoopCheck fast = CheckLoop(d.prefix, loop, config);
+  const LoopCheck slow =
+      CheckLoopWithOdometry(d.edges, 4, 50, loop.T_m_q, loop.information, config);
+  EXPECT_NEAR(fast.chi2, slow.chi2, 1e-3 * slow.chi2);
+  EXPECT_NEAR(fast.correction_m, slow.correction_m, 1e-9);
+  EXPECT_NEAR(fast.path_m, slow.path_m, 1e-9);
   // Either order gives the same stretch, inverted.
   const OdometryPrefix::Stretch fwd = d.prefix.Between(5, 20), back = d.prefix.Between(20, 5);
   EXPECT_LT((fwd.T_a_b * back.T_a_b).translation().norm(), 1e-9);
@@ -188,13 +198,13 @@ std::size_t BruteForce(const std::vector<std::vector<bool>>& adj) {
   return best;
 }
 
-TEST(ConsistencyGraph, IncrementalKeepsAMaximumCliqueOfRandomGraphs) {
+TEST(ConsistencyGraph, IncrementalWithEnoughBudgetKeepsAMaximumCliqueOfRandomGraphs) {
   std::mt19937 rng(11);
   for (int trial = 0; trial < 40; ++trial) {
     const std::size_t n = 12 + trial % 4;
     std::bernoulli_distribution edge(trial % 2 ? 0.5 : 0.8);
     std::vector<std::vector<bool>> adj(n, std::vector<bool>(n, false));
-    ConsistencyGraph g;
+    ConsistencyGraph g(1000000);  // a budget the search never runs out of: exact
     for (std::size_t i = 0; i < n; ++i) {
       std::vector<bool> row(i);
       for (std::size_t j = 0; j < i; ++j)

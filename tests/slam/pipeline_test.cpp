@@ -108,7 +108,8 @@ TEST(LoopCheck, ATrueLoopPassesAndAFalseOneOnAShortChainFails) {
   EXPECT_NEAR(bad.correction_m, 0.75, 0.15);
   // The drift allowance makes the check lenient in proportion to the path.
   config.drift_allowance_pct = 10.0;
-  EXPECT_LT(CheckLoopWithOdometry(edges, 0, 20, shifted, loop_info, config).chi2, config.odometry_chi2);
+  EXPECT_LT(CheckLoopWithOdometry(edges, 0, 20, shifted, loop_info, config).chi2,
+            config.odometry_chi2);
 }
 
 TEST(Verdict, ThresholdsAreRelativeAndAbsolute) {

@@ -39,6 +39,9 @@ class PoseGraphOptimizer {
   /// Returns the new edge's id. Throws InputError when a node is missing.
   std::int64_t AddEdge(std::int64_t a, std::int64_t b, const Pose& T_a_b,
                        const Matrix6d& information, EdgeKind kind);
+  /// Multiplies the information of every edge of `kind` by `factor` (> 0): e.g. odometry whose
+  /// drift the loops show to be larger than its information says.
+  void ScaleInformation(EdgeKind kind, double factor);
   /// Removes an edge (a loop the caller no longer keeps). Throws InputError when missing.
   void RemoveEdge(std::int64_t edge_id);
   /// First call: config.init. Later calls start from the last solution and its loop decisions;

@@ -29,8 +29,7 @@ struct PipelineConfig {
   double drift_allowance_pct = 0.5;           ///< minimum translation sigma, % of the path
   double drift_allowance_deg_per_100m = 0.5;  ///< minimum rotation sigma per 100 m of path
   double drift_inflation = 3.0;  ///< the observed drift rate (median of the kept loops) times this
-  int max_clique_expansions =
-      20000;  ///< clique search budget per new loop (branch-and-bound nodes)
+  int max_clique_expansions = 100;  ///< clique search budget per new loop (branch-and-bound nodes)
   // Robustness experiment (`furrow run --inject-false-loops`): for this fraction of the verified
   // loops, the pipeline also receives an aliased copy, the same keyframes with T_m_q displaced
   // false_loop_offset_m along the match camera's x axis (one crop row), the side chosen per

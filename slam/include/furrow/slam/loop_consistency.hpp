@@ -16,8 +16,9 @@
 //     be tested and counts as consistent.
 //  2. The kept set is the largest clique of that graph. Incremental: a new loop consistent with
 //     every kept one joins it (the maximum grows by one at most); otherwise the largest clique
-//     through the new loop is searched (branch and bound with greedy colouring on bitsets,
-//     max_clique_expansions nodes) and replaces the kept set when larger.
+//     through the new loop is searched (a greedy clique by degree, then branch and bound with
+//     the greedy-colouring bound on bitsets, max_clique_expansions nodes: exact on small graphs,
+//     a heuristic when the budget runs out) and replaces the kept set when larger.
 //  3. Ties (an aliased group as large as the true one: consecutive false loops of one event are
 //     consistent with each other) go to the set whose loops agree better with the odometry: the
 //     lower sum of the loops' odometry chi-squares (a relative preference, not a veto).
@@ -25,7 +26,12 @@
 //     drift-adaptive allowance (loop_check.hpp, DriftChi2): the drift rate the kept loops imply
 //     (their median correction per metre) times drift_inflation, at least the configured
 //     minimum. A lone consistent group is accepted unless a loop in it is far off that drift;
-//     drifted odometry alone never rejects a group. The backend's GNC judges what remains.
+//     drifted odometry alone never rejects a group.
+//  5. The backend's GNC judges the loops that remain. Its odometry edges carry the frontend's
+//     information, which drift from a miscalibrated rig makes far too confident (GNC would then
+//     reject every loop): when the kept loops show more drift than the configured minimum
+//     allowance, the odometry information is scaled down so that the median kept loop's
+//     odometry chi-square (propagated covariance only) is 6, its mean (Pipeline).
 //  A lone aliased group with no true loop to compete with cannot be told from drift of the same
 //  size by these tests; the backend's GNC against the odometry edges is the last line.
 #pragma once
@@ -73,16 +79,29 @@ struct LoopMeasurement {
   Matrix6d information = Matrix6d::Identity();  ///< frontend/keyframe.hpp tangent
 };
 
+/// A loop with the covariance of T_m_q as a left perturbation, in the match frame (computed
+/// once per loop: the pairwise tests reuse it).
+struct PreparedLoop {
+  std::int64_t match = 0, query = 0;
+  Pose T_m_q;
+  Matrix6d covariance;
+};
+PreparedLoop Prepare(const LoopMeasurement& loop);
+
 /// Squared Mahalanobis distance of the cycle of loops a and b (rule 1); nullopt when the pair
 /// cannot be tested (its keyframes are not in two segments that way).
-std::optional<double> PairwiseChi2(const OdometryPrefix& odometry, const LoopMeasurement& a,
-                                   const LoopMeasurement& b, const PipelineConfig& config);
+std::optional<double> PairwiseChi2(const OdometryPrefix& odometry, const PreparedLoop& a,
+                                   const PreparedLoop& b, const PipelineConfig& config);
+inline std::optional<double> PairwiseChi2(const OdometryPrefix& odometry, const LoopMeasurement& a,
+                                          const LoopMeasurement& b, const PipelineConfig& config) {
+  return PairwiseChi2(odometry, Prepare(a), Prepare(b), config);
+}
 
 /// The consistency graph and its kept clique (rules 2 and 3), geometry free: nodes come with
 /// their adjacency to the earlier nodes and a score (lower agrees better with the odometry).
 class ConsistencyGraph {
  public:
-  explicit ConsistencyGraph(int max_expansions = 20000) : max_expansions_(max_expansions) {}
+  explicit ConsistencyGraph(int max_expansions = 100) : max_expansions_(max_expansions) {}
   /// Node n = size(); consistent[i] for i < n. Updates the kept set; O(n) plus the search when
   /// the new node conflicts with the kept set.
   void Add(const std::vector<bool>& consistent, double score);
@@ -96,12 +115,20 @@ class ConsistencyGraph {
  private:
   using Bits = std::vector<std::uint64_t>;
   double Score(const Bits& set) const;
+  /// A maximal clique among `candidates`, taking them by decreasing degree.
+  std::vector<std::size_t> GreedyClique(const Bits& candidates) const;
   int max_expansions_;
   std::vector<Bits> adjacency_;  ///< grows one bit per row as nodes arrive
+  std::vector<std::size_t> degree_;
   std::vector<double> score_;
   Bits kept_;
   std::size_t kept_size_ = 0;
 };
+
+/// CheckLoopWithOdometry (loop_check.hpp) in O(1) from the cumulative odometry: the same
+/// correction, path and covariance (to first order), the chi-square with the minimum allowance.
+LoopCheck CheckLoop(const OdometryPrefix& odometry, const LoopMeasurement& loop,
+                    const PipelineConfig& config);
 
 /// Rule 4's allowance: the drift rate the kept loops imply (median correction per path, over the
 /// loops checked against the odometry) times drift_inflation, at least the configured minimum.

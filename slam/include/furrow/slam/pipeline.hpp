@@ -29,8 +29,8 @@
 #include "furrow/loop/config.hpp"
 #include "furrow/loop/result.hpp"
 #include "furrow/slam/config.hpp"
+#include "furrow/slam/loop_acceptance.hpp"
 #include "furrow/slam/loop_check.hpp"
-#include "furrow/slam/loop_consistency.hpp"
 #include "furrow/vocab/vocabulary.hpp"
 
 namespace furrow::loop {
@@ -132,6 +132,9 @@ class Pipeline {
   /// Every detector result, one per keyframe (features dropped), for loop precision/recall.
   const std::vector<loop::LoopResult>& detections() const { return detections_; }
   const backend::PoseGraphOptimizer& optimizer() const { return *optimizer_; }
+  /// The factor on the odometry edges' information in the graph (1 unless the kept loops show
+  /// more drift than the configured minimum allowance; loop_consistency.hpp rule 5).
+  double odometry_information_scale() const { return odometry_scale_; }
   /// Summary of the last optimisation; nullopt when the graph was never optimised.
   const std::optional<backend::Summary>& last_summary() const { return last_summary_; }
   int optimisations() const { return optimisations_; }
@@ -148,7 +151,7 @@ class Pipeline {
   /// A verified loop with a pose: into loops() and the consistency graph.
   void AddVerified(LoopCandidate c);
   /// The kept set into the graph (edges added, removed), each loop's decision; optimises when
-  /// the edges changed. Returns whether the edges changed (then Optimise()).
+  /// the edges changed. Returns whether the graph changed (then Optimise()).
   bool ApplyDecisions();
   /// Runs the optimiser warm-started, keeps its solution, updates the loops' decisions.
   void Optimise();
@@ -160,16 +163,14 @@ class Pipeline {
   std::unique_ptr<loop::Detector> detector_;
   std::unique_ptr<backend::PoseGraphOptimizer> optimizer_;
   std::vector<FrameRecord> frames_;
-  std::vector<KeyframeNode> keyframes_;                       ///< index = keyframe id
-  std::vector<std::optional<frontend::OdometryEdge>> edges_;  ///< by cur_id
+  std::vector<KeyframeNode> keyframes_;  ///< index = keyframe id
   std::vector<LoopCandidate> loops_;
   std::vector<loop::LoopResult> detections_;
-  OdometryPrefix odometry_prefix_;
-  ConsistencyGraph consistency_;
-  std::vector<std::size_t> node_loop_;                ///< consistency node -> loops_ index
-  std::vector<std::optional<LoopCheck>> node_check_;  ///< its odometry check (one segment)
-  std::vector<std::string> base_reason_;              ///< by loops_ index: the decision's reason
-  int verified_ = 0;                                  ///< the detector's verified loops so far
+  LoopAcceptance acceptance_;
+  std::vector<std::size_t> node_loop_;    ///< acceptance_'s loop -> loops_ index
+  std::vector<std::string> base_reason_;  ///< by loops_ index: the decision's reason
+  double odometry_scale_ = 1.0;           ///< applied to the odometry edges' information (rule 5)
+  int verified_ = 0;                      ///< the detector's verified loops so far
   int revisit_events_ = 0;
   double last_verified_t_s_ = -1e300;
   std::map<std::int64_t, Pose> solution_;  ///< keyframe poses of the last optimisation

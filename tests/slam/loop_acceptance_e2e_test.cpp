@@ -1,0 +1,162 @@
+// End-to-end tests of loop acceptance (loop_consistency.hpp) on 60 s of the simulated field at
+// half scale, seed 4, the log of issue 17, fed frame by frame from the renderer:
+//  (a) drifted odometry: the right image degraded like a rig after a season (0.6 px vertical
+//      rectification residual and 0.05 deg roll about the principal point, cv::warpAffine): the
+//      odometry drifts over 1 %, yet at least 95 % of the correct loops are accepted and the ATE
+//      with loops is at most 0.3 of the odometry's;
+//  (b) half of the verified loops given an aliased twin one crop row (0.75 m) to the side: none
+//      of them accepted and the ATE within 10 % of the clean run.
+// The drift here comes from the images alone, so it stays whatever the frontend corrects (an
+// online rectification correction would shrink it; the test then still checks (a)'s loops but its
+// drift precondition says so). Figures are printed as "[ loops ]" lines.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <opencv2/imgproc.hpp>
+#include <string>
+
+#include "furrow/eval/eval.hpp"
+#include "furrow/eval/loop_metrics.hpp"
+#include "furrow/sim/simulator.hpp"
+#include "furrow/slam/pipeline.hpp"
+#include "furrow/vocab/io.hpp"
+
+namespace furrow::slam {
+namespace {
+
+const vocab::Vocabulary& Vocabulary() {
+  static const vocab::Vocabulary v = vocab::ReadVocabulary(FURROW_DEFAULT_VOCAB);
+  return v;
+}
+
+sim::SimConfig IssueLog() {
+  sim::SimConfig c;
+  c.seed = 4;
+  c.scale = 0.5;
+  c.duration_s = 60.0;
+  c.threads = 1;  // one core per test: ctest -j runs the tests side by side
+  return c;
+}
+
+/// The right image of a rig whose rectification has moved: shifted down by dy_px and rolled by
+/// roll_deg about the principal point.
+cv::Mat Miscalibrated(const cv::Mat& right, const StereoCamera& camera, double dy_px,
+                      double roll_deg) {
+  cv::Mat M = cv::getRotationMatrix2D(
+      cv::Point2f(static_cast<float>(camera.cx), static_cast<float>(camera.cy)), roll_deg, 1.0);
+  M.at<double>(1, 2) += dy_px;
+  cv::Mat out;
+  cv::warpAffine(right, out, M, right.size(), cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+  return out;
+}
+
+struct Figures {
+  int verified = 0;          ///< the detector's loops with a pose (injected ones excluded)
+  int correct = 0;           ///< of which within 0.3 m of the truth
+  int correct_accepted = 0;  ///< of which accepted
+  int injected = 0, injected_accepted = 0;
+  double ate_odometry = 0.0, ate_loops = 0.0;
+  double t_err_pct = std::nan(""), r_err = std::nan("");
+};
+
+Figures Measure(const Pipeline& p, const Trajectory& truth) {
+  Figures f;
+  eval::LoopMetricsConfig strict;
+  strict.max_translation_error_m = 0.3;  // a crop row (0.75 m) off is wrong
+  for (const LoopCandidate& c : p.loops()) {
+    if (!c.result.has_pose || c.decision == LoopDecision::kRejectedGeometry) continue;
+    const bool accepted = c.decision == LoopDecision::kAccepted;
+    if (c.injected) {
+      ++f.injected;
+      f.injected_accepted += accepted;
+      continue;
+    }
+    ++f.verified;
+    const auto frame = [&](std::int64_t id) {
+      return truth[p.keyframes()[static_cast<std::size_t>(id)].frame_index].pose;
+    };
+    const eval::DetectionCheck check = eval::CheckDetection(
+        frame(c.result.query_id), frame(c.result.match_id), true, c.result.T_m_q, strict);
+    if (!check.correct) continue;
+    ++f.correct;
+    f.correct_accepted += accepted;
+  }
+  const eval::EvalResult odo = eval::Evaluate(truth, p.OdometryTrajectory());
+  const eval::EvalResult loops = eval::Evaluate(truth, p.Trajectory());
+  EXPECT_TRUE(odo.valid && loops.valid);
+  f.ate_odometry = odo.ate.rmse;
+  f.ate_loops = loops.ate.rmse;
+  if (odo.kitti) {
+    f.t_err_pct = odo.kitti->t_err_pct;
+    f.r_err = odo.kitti->r_err_deg_per_100m;
+  }
+  return f;
+}
+
+/// Decisions by kind, with the first reason of each.
+void PrintDecisions(const Pipeline& p) {
+  std::map<std::string, std::pair<int, std::string>> by;
+  for (const LoopCandidate& c : p.loops()) {
+    auto& [n, reason] = by[std::string(ToString(c.decision)) + (c.injected ? " (injected)" : "")];
+    if (n++ == 0) reason = c.reason;
+  }
+  for (const auto& [decision, entry] : by)
+    std::printf("[ loops ]   %3d %s, e.g. %s\n", entry.first, decision.c_str(),
+                entry.second.c_str());
+}
+
+void Print(const char* what, const Figures& f) {
+  std::printf(
+      "[ loops ] %s: odometry t_err %.2f %%, r_err %.2f deg/100 m; %d verified, %d correct, %d "
+      "of them accepted; %d injected, %d accepted; ATE odometry %.3f m -> loops %.3f m\n",
+      what, f.t_err_pct, f.r_err, f.verified, f.correct, f.correct_accepted, f.injected,
+      f.injected_accepted, f.ate_odometry, f.ate_loops);
+}
+
+TEST(LoopAcceptance, DriftedOdometryKeepsTheCorrectLoops) {
+  const sim::Simulator simulator(IssueLog());
+  Pipeline p(simulator.Camera(), &Vocabulary(), PipelineSettings{});
+  for (std::size_t i = 0; i < simulator.size(); ++i) {
+    sim::SimFrame f = simulator.Render(i);
+    f.stereo.right = Miscalibrated(f.stereo.right, simulator.Camera(), 0.6, 0.05);
+    p.Feed(f.stereo);
+  }
+  p.Finish();
+  const Figures f = Measure(p, simulator.GroundTruth());
+  Print("right camera 0.6 px / 0.05 deg off", f);
+  PrintDecisions(p);
+  ASSERT_GT(f.t_err_pct, 1.0) << "the odometry did not drift: the test needs it to";
+  ASSERT_GE(f.correct, 20);
+  EXPECT_GE(f.correct_accepted, 0.95 * f.correct);
+  EXPECT_LE(f.ate_loops, 0.3 * f.ate_odometry);
+}
+
+TEST(LoopAcceptance, HalfTheLoopsAliasedNoneAcceptedAndTheErrorOfTheCleanRun) {
+  const sim::Simulator simulator(IssueLog());
+  PipelineSettings injected;
+  injected.pipeline.inject_false_loops = 0.5;
+  Pipeline clean(simulator.Camera(), &Vocabulary(), PipelineSettings{});
+  Pipeline aliased(simulator.Camera(), &Vocabulary(), injected);
+  for (std::size_t i = 0; i < simulator.size(); ++i) {
+    const sim::SimFrame f = simulator.Render(i);
+    clean.Feed(f.stereo);
+    aliased.Feed(f.stereo);
+  }
+  clean.Finish();
+  aliased.Finish();
+  const Figures c = Measure(clean, simulator.GroundTruth());
+  const Figures a = Measure(aliased, simulator.GroundTruth());
+  Print("clean", c);
+  Print("50 % aliased loops injected", a);
+  PrintDecisions(aliased);
+  ASSERT_GE(a.verified, 20);
+  EXPECT_EQ(a.injected, a.verified / 2);
+  EXPECT_EQ(a.injected_accepted, 0);
+  EXPECT_LE(a.ate_loops, 1.1 * c.ate_loops);
+  EXPECT_GE(a.correct_accepted, 0.95 * a.correct);
+}
+
+}  // namespace
+}  // namespace furrow::slam
