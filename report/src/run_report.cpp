@@ -231,6 +231,12 @@ std::string MetricsJson(const slam::Pipeline& pipeline, const RunInfo& info) {
   j.Integer("loops_injected", InjectedLoops(pipeline, false));
   j.Integer("loops_injected_accepted", InjectedLoops(pipeline, true));
   j.Integer("optimisations", pipeline.optimisations());
+  // The drift the accepted loops show (median correction per path) and what it did to the graph.
+  j.BeginObject("loop_drift", JsonWriter::Layout::kInline);
+  j.Number("observed_pct", pipeline.loop_acceptance().drift().observed_pct);
+  j.Number("observed_deg_per_100m", pipeline.loop_acceptance().drift().observed_deg_per_100m);
+  j.Number("odometry_information_scale", pipeline.odometry_information_scale());
+  j.EndObject();
   j.String("alignment", info.alignment);
   j.Bool("ground_truth_positions_only", info.gt_positions_only);
   // eval's objects as `furrow eval --json` writes them, indented by two spaces (their first line

@@ -24,6 +24,17 @@ const char* FailedGeometryStage(const loop::GeometryDiagnostics& d) {
   return "PnP inliers";
 }
 
+/// The loop from the same query to the neighbouring crop row: T_m_q displaced offset_m along the
+/// match camera's x axis, to the right in even revisit events and to the left in odd ones.
+LoopCandidate AliasedTwin(const LoopCandidate& c, double offset_m) {
+  LoopCandidate twin = c;
+  const double side = c.revisit_event % 2 == 0 ? 1.0 : -1.0;
+  twin.injected = true;
+  twin.result.T_m_q =
+      Pose(Eigen::Quaterniond::Identity(), Eigen::Vector3d(side * offset_m, 0, 0)) * c.result.T_m_q;
+  return twin;
+}
+
 }  // namespace
 
 const char* ToString(LoopDecision decision) {
@@ -154,16 +165,9 @@ void Pipeline::HandleLoop(const loop::LoopResult& result) {
   const double f = settings_.pipeline.inject_false_loops;
   const bool inject = std::floor((verified_ + 1) * f) > std::floor(verified_ * f);
   ++verified_;
-  LoopCandidate twin = c;
+  LoopCandidate twin = inject ? AliasedTwin(c, settings_.pipeline.false_loop_offset_m) : c;
   AddVerified(std::move(c));
-  if (inject) {
-    const double side = twin.revisit_event % 2 == 0 ? 1.0 : -1.0;
-    twin.injected = true;
-    twin.result.T_m_q = Pose(Eigen::Quaterniond::Identity(),
-                             Eigen::Vector3d(side * settings_.pipeline.false_loop_offset_m, 0, 0)) *
-                        twin.result.T_m_q;
-    AddVerified(std::move(twin));
-  }
+  if (inject) AddVerified(std::move(twin));
   const bool changed = ApplyDecisions();
   timer_.Add("loop_decision", watch.ElapsedMs());
   if (changed) Optimise();

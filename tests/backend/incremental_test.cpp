@@ -1,5 +1,6 @@
 // Incremental use: nodes and edges added as they come, warm-started re-optimisation,
-// leave-one-out of a loop, and marginal covariances.
+// leave-one-out of a loop, removing a loop and scaling the odometry information, and marginal
+// covariances.
 #include <gtest/gtest.h>
 
 #include "furrow/backend/backend.hpp"
@@ -117,6 +118,34 @@ TEST(Incremental, LeaveOneOutMatchesABatchWithoutThatLoop) {
   EXPECT_LT(MaxTranslationGap(without, batch), 1e-4);
   EXPECT_EQ(MaxTranslationGap(optimizer.graph(), before), 0.0) << "the optimiser is untouched";
   EXPECT_THROW(optimizer.OptimizeWithout(123456, without), InputError);
+}
+
+TEST(Incremental, ARemovedLoopIsAsIfNeverAddedAndScalingTouchesOneKind) {
+  const test::SimGraph sim = SmallField(0.0);
+  PoseGraphOptimizer optimizer;
+  for (const auto& [id, node] : sim.graph.nodes)
+    optimizer.AddNode(id, node.T_w_k);
+  for (const PoseGraphEdge& e : sim.graph.edges)
+    optimizer.AddEdge(e.a, e.b, e.T_a_b, e.information, e.kind);
+  const std::int64_t loop = sim.true_loops[sim.true_loops.size() / 2];
+  optimizer.RemoveEdge(loop);
+  EXPECT_EQ(optimizer.graph().edges.size(), sim.graph.edges.size() - 1);
+  EXPECT_THROW(optimizer.RemoveEdge(loop), InputError);
+  optimizer.Optimize();
+  PoseGraph batch = sim.graph;
+  batch.edges.erase(batch.edges.begin() + loop);
+  Optimize(batch);
+  EXPECT_LT(MaxTranslationGap(optimizer.graph(), batch), 1e-4);
+
+  optimizer.ScaleInformation(EdgeKind::kOdometry, 0.25);
+  for (std::size_t k = 0, j = 0; k < sim.graph.edges.size(); ++k) {
+    if (static_cast<std::int64_t>(k) == loop) continue;
+    const PoseGraphEdge& e = optimizer.graph().edges[j++];
+    const double factor = e.kind == EdgeKind::kOdometry ? 0.25 : 1.0;
+    EXPECT_LT((e.information - factor * sim.graph.edges[k].information).norm(),
+              1e-9 * e.information.norm())
+        << "edge " << k;
+  }
 }
 
 TEST(Incremental, BadAdditionsAreInputErrors) {

@@ -97,10 +97,10 @@ TEST_F(RunReport, LoopsCsvHasTheDocumentedColumnsAndOneRowPerCandidate) {
     auto col = Columns(rows[0]);
     // README "furrow run writes": decision and reason, relative pose, chi2 against the
     // odometry, error versus ground truth, ATE with and without it, verdict.
-    for (const char* name : {"query_id", "match_id", "injected", "revisit_event", "decision",
-                             "reason", "tx", "ty", "tz", "qx", "qy", "qz", "qw", "chi2",
-                             "translation_error_m", "rotation_error_deg", "ate_with_m",
-                             "ate_without_m", "verdict"})
+    for (const char* name :
+         {"query_id", "match_id", "injected", "revisit_event", "decision", "reason", "tx", "ty",
+          "tz", "qx", "qy", "qz", "qw", "chi2", "translation_error_m", "rotation_error_deg",
+          "ate_with_m", "ate_without_m", "verdict"})
       ASSERT_EQ(col.count(name), 1u) << name;
     const slam::RunEvaluation& ev = *run->info.evaluation;
     for (std::size_t i = 0; i < p.loops().size(); ++i) {
@@ -155,6 +155,10 @@ TEST_F(RunReport, MetricsJsonHasTheKeysCheckMetricsRequires) {
       EXPECT_EQ(j->Find("loop_candidates").number, static_cast<double>(p.loops().size()));
       EXPECT_EQ(j->Find("loops_accepted").number, AcceptedLoops(p));
       EXPECT_EQ(j->Find("loops_injected").number, InjectedLoops(p, false));
+      EXPECT_EQ(j->Find("loop_drift").Find("odometry_information_scale").number,
+                p.odometry_information_scale());
+      EXPECT_EQ(j->Find("loop_drift").Find("observed_pct").number,
+                p.loop_acceptance().drift().observed_pct);
       EXPECT_EQ(j->Find("loops_injected_accepted").number, InjectedLoops(p, true));
       EXPECT_EQ(j->Find("realtime_factor").number, RealtimeFactor(info));
       EXPECT_EQ(j->Find("peak_memory_mb").number, 123.0);
@@ -167,9 +171,8 @@ TEST_F(RunReport, MetricsJsonHasTheKeysCheckMetricsRequires) {
         with_pose += c.decision != slam::LoopDecision::kRejectedGeometry;
       ASSERT_EQ(ledger->array.size(), with_pose);
       for (const Json& entry : ledger->array) {
-        for (const char* key :
-             {"query", "match", "verdict", "ate_with", "ate_without", "decision", "reason",
-              "injected"})
+        for (const char* key : {"query", "match", "verdict", "ate_with", "ate_without", "decision",
+                                "reason", "injected"})
           EXPECT_TRUE(entry.Has(key)) << key;
         EXPECT_EQ(entry.Find("verdict").string == "unknown", !info.evaluation);
       }

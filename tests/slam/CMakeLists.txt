@@ -11,8 +11,8 @@ furrow_test(furrow_slam_e2e_tests
   LABEL e2e)
 target_compile_definitions(furrow_slam_e2e_tests PRIVATE
   FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")
-# Loop acceptance on the issue-17 log: drifted odometry (a degraded right image) and injected
-# aliased loops; each test renders on one thread.
+# Loop acceptance on the issue-17 log: drifted odometry (a degraded right image), with and
+# without injected aliased loops; renders on one thread.
 furrow_test(furrow_slam_loops_e2e_tests
   SOURCES loop_acceptance_e2e_test.cpp
   DEPS furrow_slam furrow_sim furrow_eval opencv_imgproc

@@ -1,11 +1,13 @@
-// End-to-end tests of loop acceptance (loop_consistency.hpp) on 60 s of the simulated field at
-// half scale, seed 4, the log of issue 17, fed frame by frame from the renderer:
-//  (a) drifted odometry: the right image degraded like a rig after a season (0.6 px vertical
-//      rectification residual and 0.05 deg roll about the principal point, cv::warpAffine): the
-//      odometry drifts over 1 %, yet at least 95 % of the correct loops are accepted and the ATE
-//      with loops is at most 0.3 of the odometry's;
-//  (b) half of the verified loops given an aliased twin one crop row (0.75 m) to the side: none
-//      of them accepted and the ATE within 10 % of the clean run.
+// End-to-end test of loop acceptance (loop_consistency.hpp) on 60 s of the simulated field at
+// half scale, seed 4, the log of issue 17, with the right image degraded like a rig after a
+// season (0.6 px vertical rectification residual and 0.05 deg roll about the principal point,
+// cv::warpAffine), fed frame by frame from the renderer (rendered once for two pipelines):
+//  (a) the odometry drifts over 1 %, yet at least 95 % of the correct loops are accepted and the
+//      ATE with loops is at most 0.3 of the odometry's;
+//  (b) with half of the verified loops given an aliased twin one crop row (0.75 m) to the side,
+//      none of the twins is accepted and the ATE is within 10 % of the run without them: the
+//      hard case, since the drifted odometry cannot veto the twins. (tests/report runs the
+//      injection on a perfect log; `furrow run --inject-false-loops` on any.)
 // The drift here comes from the images alone, so it stays whatever the frontend corrects (an
 // online rectification correction would shrink it; the test then still checks (a)'s loops but its
 // drift precondition says so). Figures are printed as "[ loops ]" lines.
@@ -115,47 +117,36 @@ void Print(const char* what, const Figures& f) {
       f.injected_accepted, f.ate_odometry, f.ate_loops);
 }
 
-TEST(LoopAcceptance, DriftedOdometryKeepsTheCorrectLoops) {
-  const sim::Simulator simulator(IssueLog());
-  Pipeline p(simulator.Camera(), &Vocabulary(), PipelineSettings{});
-  for (std::size_t i = 0; i < simulator.size(); ++i) {
-    sim::SimFrame f = simulator.Render(i);
-    f.stereo.right = Miscalibrated(f.stereo.right, simulator.Camera(), 0.6, 0.05);
-    p.Feed(f.stereo);
-  }
-  p.Finish();
-  const Figures f = Measure(p, simulator.GroundTruth());
-  Print("right camera 0.6 px / 0.05 deg off", f);
-  PrintDecisions(p);
-  ASSERT_GT(f.t_err_pct, 1.0) << "the odometry did not drift: the test needs it to";
-  ASSERT_GE(f.correct, 20);
-  EXPECT_GE(f.correct_accepted, 0.95 * f.correct);
-  EXPECT_LE(f.ate_loops, 0.3 * f.ate_odometry);
-}
-
-TEST(LoopAcceptance, HalfTheLoopsAliasedNoneAcceptedAndTheErrorOfTheCleanRun) {
+TEST(LoopAcceptance, DriftedOdometryKeepsTheCorrectLoopsAndNoneOfHalfAliased) {
   const sim::Simulator simulator(IssueLog());
   PipelineSettings injected;
   injected.pipeline.inject_false_loops = 0.5;
-  Pipeline clean(simulator.Camera(), &Vocabulary(), PipelineSettings{});
+  Pipeline drifted(simulator.Camera(), &Vocabulary(), PipelineSettings{});
   Pipeline aliased(simulator.Camera(), &Vocabulary(), injected);
   for (std::size_t i = 0; i < simulator.size(); ++i) {
-    const sim::SimFrame f = simulator.Render(i);
-    clean.Feed(f.stereo);
+    sim::SimFrame f = simulator.Render(i);
+    f.stereo.right = Miscalibrated(f.stereo.right, simulator.Camera(), 0.6, 0.05);
+    drifted.Feed(f.stereo);
     aliased.Feed(f.stereo);
   }
-  clean.Finish();
+  drifted.Finish();
   aliased.Finish();
-  const Figures c = Measure(clean, simulator.GroundTruth());
+  const Figures d = Measure(drifted, simulator.GroundTruth());
   const Figures a = Measure(aliased, simulator.GroundTruth());
-  Print("clean", c);
-  Print("50 % aliased loops injected", a);
+  Print("right camera 0.6 px / 0.05 deg off", d);
+  PrintDecisions(drifted);
+  Print("the same, 50 % aliased loops injected", a);
   PrintDecisions(aliased);
-  ASSERT_GE(a.verified, 20);
+  // (a) The odometry has drifted (else this test proves nothing), the correct loops are kept.
+  ASSERT_GT(d.t_err_pct, 1.0) << "the odometry did not drift: the test needs it to";
+  ASSERT_GE(d.correct, 20);
+  EXPECT_GE(d.correct_accepted, 0.95 * d.correct);
+  EXPECT_LE(d.ate_loops, 0.3 * d.ate_odometry);
+  // (b) On that drifted odometry, no aliased loop is accepted and the error is the run's without.
   EXPECT_EQ(a.injected, a.verified / 2);
   EXPECT_EQ(a.injected_accepted, 0);
-  EXPECT_LE(a.ate_loops, 1.1 * c.ate_loops);
   EXPECT_GE(a.correct_accepted, 0.95 * a.correct);
+  EXPECT_LE(a.ate_loops, 1.1 * d.ate_loops);
 }
 
 }  // namespace

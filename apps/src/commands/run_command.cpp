@@ -313,6 +313,14 @@ void PrintSummary(const slam::Pipeline& pipeline, const report::RunInfo& info,
       report::Segments(pipeline), pipeline.keyframes().size(), report::LengthM(pipeline, info));
   std::printf("loops: %zu candidates verified, %d accepted, %d rejected\n", pipeline.loops().size(),
               report::AcceptedLoops(pipeline), report::RejectedLoops(pipeline));
+  if (pipeline.odometry_information_scale() < 1.0) {
+    const slam::DriftAllowance& drift = pipeline.loop_acceptance().drift();
+    std::printf(
+        "loops: the accepted loops show the odometry drifting %.2f %% (%.2f deg/100 m), more than "
+        "pipeline.drift_allowance_*; its information in the graph was scaled by %.3g (a "
+        "miscalibrated stereo rig? check the rectification)\n",
+        drift.observed_pct, drift.observed_deg_per_100m, pipeline.odometry_information_scale());
+  }
   if (pipeline.settings().pipeline.inject_false_loops > 0.0) {
     std::printf("false loops injected: %d, of which accepted %d\n",
                 report::InjectedLoops(pipeline, false), report::InjectedLoops(pipeline, true));

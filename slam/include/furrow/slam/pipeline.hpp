@@ -135,6 +135,9 @@ class Pipeline {
   /// The factor on the odometry edges' information in the graph (1 unless the kept loops show
   /// more drift than the configured minimum allowance; loop_consistency.hpp rule 5).
   double odometry_information_scale() const { return odometry_scale_; }
+  /// The loop decision's state: per verified loop (in loops() order, rejected_geometry left out)
+  /// and the drift the kept loops show.
+  const LoopAcceptance& loop_acceptance() const { return acceptance_; }
   /// Summary of the last optimisation; nullopt when the graph was never optimised.
   const std::optional<backend::Summary>& last_summary() const { return last_summary_; }
   int optimisations() const { return optimisations_; }
