@@ -207,7 +207,8 @@ bool Pipeline::ApplyDecisions() {
                  Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
     } else {
       std::string& base = base_reason_[node_loop_[i]];
-      base = "kept: consistent with " + neighbours +
+      base = "kept: consistent with the " + std::to_string(s.kept_neighbours) +
+             " other kept loops" +
              (s.check ? "; odometry chi2 " + Fixed(c.chi2, 2) + with_drift
                       : std::string("; joins tracking segments (no odometry between)"));
       if (c.edge_id < 0) {

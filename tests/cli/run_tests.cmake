@@ -34,6 +34,9 @@ furrow_cli_test(run_bad_align 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_align -
   ERR "--align.*rigid" ERR_LINES 1 CLEAN ${RUN_OUT}/bad_align NO_PATH ${RUN_OUT}/bad_align)
 furrow_cli_test(run_bad_max_ate 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_max_ate --max-ate -1
   ERR "--max-ate" ERR_LINES 1 CLEAN ${RUN_OUT}/bad_max_ate NO_PATH ${RUN_OUT}/bad_max_ate)
+furrow_cli_test(run_bad_inject 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_inject
+  --inject-false-loops 1.5 ERR "--inject-false-loops.*\\[0, 1\\]" ERR_LINES 1
+  CLEAN ${RUN_OUT}/bad_inject NO_PATH ${RUN_OUT}/bad_inject)
 
 # An unreadable image in the middle: a warning naming it, a gap, the run completes.
 furrow_cli_test(run_corrupt_gap 0 ARGS run ${RUN_CORRUPT} -o ${RUN_OUT}/gap --no-loops
@@ -61,7 +64,7 @@ furrow_cli_test(run_drift_uncheckable 3 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/dri
 furrow_cli_test(demo_help 0 ARGS demo --help OUT "--cache.*--vocab")
 
 foreach(t run_no_output run_missing_vocab run_bad_config_key run_bad_align run_bad_max_ate
-          run_tiny run_max_ate_missed run_max_ate_met run_min_loops_missed run_drift_uncheckable)
+          run_bad_inject run_tiny run_max_ate_missed run_max_ate_met run_min_loops_missed run_drift_uncheckable)
   set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED loops_tiny)
 endforeach()
 foreach(t run_no_images run_corrupt_strict run_corrupt_gap)
