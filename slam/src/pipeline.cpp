@@ -188,40 +188,16 @@ void Pipeline::AddVerified(LoopCandidate c) {
 
 bool Pipeline::ApplyDecisions() {
   acceptance_.Decide();
-  const DriftAllowance& drift = acceptance_.drift();
-  const std::string of_kept = " of the " + std::to_string(acceptance_.kept()) + " kept loops";
-  const std::string with_drift = " with " + Fixed(drift.pct, 2) + " % drift";
   bool changed = false;
   for (std::size_t i = 0; i < node_loop_.size(); ++i) {
+    const bool edge = DecideLoop(acceptance_.loops()[i], node_loop_[i]);
     LoopCandidate& c = loops_[node_loop_[i]];
-    const LoopAcceptance::LoopState& s = acceptance_.loops()[i];
-    c.chi2 = s.chi2;
-    const std::string neighbours = std::to_string(s.kept_neighbours) + of_kept;
-    if (s.verdict == LoopAcceptance::Verdict::kInconsistent) {
-      c.decision = LoopDecision::kRejectedConsistency;
-      c.reason = "inconsistent with the other loops: consistent with " + neighbours;
-    } else if (s.verdict == LoopAcceptance::Verdict::kOffDrift) {
-      c.decision = LoopDecision::kRejectedOdometry;
-      c.reason = "off the drift its consistent set shows: odometry chi2 " + Fixed(c.chi2, 1) +
-                 " > " + Fixed(settings_.pipeline.odometry_chi2, 2) + with_drift + " (correction " +
-                 Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
-    } else {
-      std::string& base = base_reason_[node_loop_[i]];
-      base = "kept: consistent with the " + std::to_string(s.kept_neighbours) +
-             " other kept loops" +
-             (s.check ? "; odometry chi2 " + Fixed(c.chi2, 2) + with_drift
-                      : std::string("; joins tracking segments (no odometry between)"));
-      if (c.edge_id < 0) {
-        const loop::LoopResult& r = c.result;
-        c.edge_id =
-            optimizer_->AddEdge(r.match_id, r.query_id, r.T_m_q, r.information, EdgeKind::kLoop);
-        changed = true;
-      } else if (c.decision == LoopDecision::kAccepted) {
-        c.reason = base + ", kept by the backend";
-      }
-      continue;
-    }
-    if (c.edge_id >= 0) {
+    if (edge && c.edge_id < 0) {
+      const loop::LoopResult& r = c.result;
+      c.edge_id =
+          optimizer_->AddEdge(r.match_id, r.query_id, r.T_m_q, r.information, EdgeKind::kLoop);
+      changed = true;
+    } else if (!edge && c.edge_id >= 0) {
       optimizer_->RemoveEdge(c.edge_id);
       c.edge_id = -1;
       changed = true;
@@ -235,6 +211,35 @@ bool Pipeline::ApplyDecisions() {
     changed = true;
   }
   return changed;
+}
+
+bool Pipeline::DecideLoop(const LoopAcceptance::LoopState& s, std::size_t index) {
+  LoopCandidate& c = loops_[index];
+  c.chi2 = s.chi2;
+  const std::string with_drift = " with " + Fixed(acceptance_.drift().pct, 2) + " % drift";
+  if (s.verdict == LoopAcceptance::Verdict::kInconsistent) {
+    c.decision = LoopDecision::kRejectedConsistency;
+    c.reason = "inconsistent with the other loops: consistent with " +
+               std::to_string(s.kept_neighbours) + " of the " + std::to_string(acceptance_.kept()) +
+               " kept loops";
+    return false;
+  }
+  if (s.verdict == LoopAcceptance::Verdict::kOffDrift) {
+    c.decision = LoopDecision::kRejectedOdometry;
+    c.reason = "off the drift its consistent set shows: odometry chi2 " + Fixed(c.chi2, 1) + " > " +
+               Fixed(settings_.pipeline.odometry_chi2, 2) + with_drift + " (correction " +
+               Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
+    return false;
+  }
+  // Kept: the backend decides (UpdateDecisions appends its word after the next solve).
+  std::string& base = base_reason_[index];
+  base = "kept: consistent with the " + std::to_string(s.kept_neighbours) + " other kept loops" +
+         (s.check ? "; odometry chi2 " + Fixed(c.chi2, 2) + with_drift
+                  : std::string("; joins tracking segments (no odometry between)"));
+  if (c.edge_id >= 0 && c.decision == LoopDecision::kAccepted) {
+    c.reason = base + ", kept by the backend";
+  }
+  return true;
 }
 
 void Pipeline::Optimise() {

@@ -156,6 +156,8 @@ class Pipeline {
   /// The kept set into the graph (edges added, removed), each loop's decision; optimises when
   /// the edges changed. Returns whether the graph changed (then Optimise()).
   bool ApplyDecisions();
+  /// One loop's decision and reason from its state; returns whether it belongs in the graph.
+  bool DecideLoop(const LoopAcceptance::LoopState& state, std::size_t index);
   /// Runs the optimiser warm-started, keeps its solution, updates the loops' decisions.
   void Optimise();
   void UpdateDecisions();
