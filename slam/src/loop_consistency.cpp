@@ -203,7 +203,11 @@ void ConsistencyGraph::Add(const std::vector<bool>& consistent, double score) {
   for (Bits& row : adjacency_)
     row.resize(words, 0);
   kept_.resize(words, 0);
-  Bits row(words, 0);
+  // Headroom for 512 more nodes: rows made at different times grow at different times, so no
+  // single new loop pays for reallocating every row.
+  Bits row;
+  row.reserve(words + 8);
+  row.assign(words, 0);
   for (std::size_t i = 0; i < n; ++i) {
     if (!consistent[i]) continue;
     Set(row, i);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <optional>
 #include <vector>
@@ -36,7 +37,8 @@ class LoopAcceptance {
     double chi2 = std::numeric_limits<double>::quiet_NaN();  ///< check, with drift() allowance
     std::size_t kept_neighbours = 0;                         ///< kept loops consistent with it
   };
-  const std::vector<LoopState>& loops() const { return states_; }
+  /// By AddLoop index (a deque: adding never moves the earlier ones).
+  const std::deque<LoopState>& loops() const { return states_; }
   std::size_t kept() const { return graph_.KeptSize(); }
   const DriftAllowance& drift() const { return drift_; }
   /// Rule 5: the factor on the odometry edges' information (1 when the kept loops show no more
@@ -47,8 +49,8 @@ class LoopAcceptance {
   PipelineConfig config_;
   OdometryPrefix prefix_;
   ConsistencyGraph graph_;
-  std::vector<PreparedLoop> measurements_;
-  std::vector<LoopState> states_;
+  std::deque<PreparedLoop> measurements_;
+  std::deque<LoopState> states_;
   DriftAllowance drift_;
   double odometry_scale_ = 1.0;
 };
