@@ -5,7 +5,8 @@
 // Frames: T_m_q is the query camera in the match camera; covariances are of the left
 // perturbation T = Exp(xi) T^, xi = (rho, phi), in the frame named (Pose::Adjoint).
 //
-// Decision rule (what Pipeline does with it):
+// Decision rule (rules 1-3 here, 4-5 in LoopAcceptance, loop_acceptance.hpp; Pipeline applies
+// them to its graph):
 //  1. Two loops a = (m_a -> q_a) and b are consistent when the cycle
 //     E = Z_a^-1 * O(m_a -> m_b) * Z_b * O(q_b -> q_a) closes: Log(E)^T S^-1 Log(E) <=
 //     consistency_chi2, S = both loops' covariances + both odometry stretches' propagated
@@ -21,8 +22,9 @@
 //     a heuristic when the budget runs out) and replaces the kept set when larger.
 //  3. Ties (an aliased group as large as the true one: consecutive false loops of one event are
 //     consistent with each other) go to the set whose loops agree better with the odometry: the
-//     lower sum of the loops' odometry chi-squares (a relative preference, not a veto).
-//  4. Pipeline then checks each kept loop against the odometry as evidence with a
+//     lower sum of the loops' odometry chi-squares with the minimum drift allowance (a relative
+//     preference, not a veto).
+//  4. Each kept loop is then checked against the odometry as evidence with a
 //     drift-adaptive allowance (loop_check.hpp, DriftChi2): the drift rate the kept loops imply
 //     (their median correction per metre) times drift_inflation, at least the configured
 //     minimum. A lone consistent group is accepted unless a loop in it is far off that drift;
@@ -31,9 +33,10 @@
 //     information, which drift from a miscalibrated rig makes far too confident (GNC would then
 //     reject every loop): when the kept loops show more drift than the configured minimum
 //     allowance, the odometry information is scaled down so that the median kept loop's
-//     odometry chi-square (propagated covariance only) is 6, its mean (Pipeline).
+//     odometry chi-square (propagated covariance only) is 6, its mean.
 //  A lone aliased group with no true loop to compete with cannot be told from drift of the same
-//  size by these tests; the backend's GNC against the odometry edges is the last line.
+//  size by these tests; the backend's GNC against the odometry edges is the last line, and a weak
+//  one once rule 5 has softened the odometry.
 #pragma once
 
 #include <cstdint>
