@@ -24,6 +24,17 @@ const char* FailedGeometryStage(const loop::GeometryDiagnostics& d) {
   return "PnP inliers";
 }
 
+/// The loop from the same query to the neighbouring crop row: T_m_q displaced offset_m along the
+/// match camera's x axis, to the right in even revisit events and to the left in odd ones.
+LoopCandidate AliasedTwin(const LoopCandidate& c, double offset_m) {
+  LoopCandidate twin = c;
+  const double side = c.revisit_event % 2 == 0 ? 1.0 : -1.0;
+  twin.injected = true;
+  twin.result.T_m_q =
+      Pose(Eigen::Quaterniond::Identity(), Eigen::Vector3d(side * offset_m, 0, 0)) * c.result.T_m_q;
+  return twin;
+}
+
 }  // namespace
 
 const char* ToString(LoopDecision decision) {
@@ -32,6 +43,8 @@ const char* ToString(LoopDecision decision) {
       return "accepted";
     case LoopDecision::kRejectedGeometry:
       return "rejected_geometry";
+    case LoopDecision::kRejectedConsistency:
+      return "rejected_consistency";
     case LoopDecision::kRejectedOdometry:
       return "rejected_odometry";
     case LoopDecision::kRejectedBackend:
@@ -42,7 +55,7 @@ const char* ToString(LoopDecision decision) {
 
 Pipeline::Pipeline(const StereoCamera& camera, const vocab::Vocabulary* vocabulary,
                    const PipelineSettings& settings)
-    : camera_(camera), settings_(settings) {
+    : camera_(camera), settings_(settings), acceptance_(settings.pipeline) {
   settings_.loop.geometry.scale_factor = settings_.frontend.orb.scale_factor;
   odometry_ = std::make_unique<frontend::Odometry>(camera_, settings_.frontend);
   if (settings_.pipeline.loops) {
@@ -106,12 +119,12 @@ void Pipeline::AddKeyframe(frontend::TrackResult& r, std::size_t frame_index) {
   node.T_w_c_odometry = kf.T_w_c;
   node.stereo_points = static_cast<int>(kf.features.points_c.size());
   keyframes_.push_back(node);
-  edges_.push_back(r.edge);
+  acceptance_.AddKeyframe(kf.id, kf.segment, kf.T_w_c, r.edge);
   current_keyframe_ = kf.id;
   optimizer_->AddNode(kf.id, kf.T_w_c);
   if (r.edge) {
-    optimizer_->AddEdge(r.edge->prev_id, r.edge->cur_id, r.edge->T_prev_cur, r.edge->information,
-                        EdgeKind::kOdometry);
+    optimizer_->AddEdge(r.edge->prev_id, r.edge->cur_id, r.edge->T_prev_cur,
+                        odometry_scale_ * r.edge->information, EdgeKind::kOdometry);
   }
   if (!detector_) return;
   const Stopwatch watch;
@@ -142,27 +155,91 @@ void Pipeline::HandleLoop(const loop::LoopResult& result) {
     loops_.push_back(std::move(c));
     return;
   }
-  const std::int64_t m = result.match_id, q = result.query_id;
-  const KeyframeNode& km = keyframes_[static_cast<std::size_t>(m)];
-  const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(q)];
-  if (km.segment == kq.segment) {
-    const LoopCheck check =
-        CheckLoopWithOdometry(edges_, m, q, result.T_m_q, result.information, settings_.pipeline);
-    c.chi2 = check.chi2;
-    c.correction_m = check.correction_m;
-    c.correction_deg = check.correction_deg;
-    if (!(c.chi2 <= settings_.pipeline.loop_chi2)) {
-      c.decision = LoopDecision::kRejectedOdometry;
-      c.reason = "odometry check: chi2 " + Fixed(c.chi2, 1) + " > " +
-                 Fixed(settings_.pipeline.loop_chi2, 2) + " (correction " +
-                 Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
-      loops_.push_back(std::move(c));
-      return;
+  c.decision = LoopDecision::kRejectedConsistency;
+  if (result.query_t_s - last_verified_t_s_ > settings_.pipeline.revisit_gap_s) ++revisit_events_;
+  last_verified_t_s_ = result.query_t_s;
+  c.revisit_event = revisit_events_ - 1;
+  const Stopwatch watch;
+  // Injection: the k-th verified loop gets a twin when floor((k + 1) f) > floor(k f), so that
+  // exactly the fraction f of them has one; the side alternates from one event to the next.
+  const double f = settings_.pipeline.inject_false_loops;
+  const bool inject = std::floor((verified_ + 1) * f) > std::floor(verified_ * f);
+  ++verified_;
+  LoopCandidate twin = inject ? AliasedTwin(c, settings_.pipeline.false_loop_offset_m) : c;
+  AddVerified(std::move(c));
+  if (inject) AddVerified(std::move(twin));
+  const bool changed = ApplyDecisions();
+  timer_.Add("loop_decision", watch.ElapsedMs());
+  if (changed) Optimise();
+}
+
+void Pipeline::AddVerified(LoopCandidate c) {
+  const loop::LoopResult& r = c.result;
+  const std::size_t node = acceptance_.AddLoop({r.match_id, r.query_id, r.T_m_q, r.information});
+  const std::optional<LoopCheck>& check = acceptance_.loops()[node].check;
+  if (check) {
+    c.correction_m = check->correction_m;
+    c.correction_deg = check->correction_deg;
+  }
+  node_loop_.push_back(loops_.size());
+  loops_.push_back(std::move(c));
+  base_reason_.resize(loops_.size());
+}
+
+bool Pipeline::ApplyDecisions() {
+  acceptance_.Decide();
+  bool changed = false;
+  for (std::size_t i = 0; i < node_loop_.size(); ++i) {
+    const bool edge = DecideLoop(acceptance_.loops()[i], node_loop_[i]);
+    LoopCandidate& c = loops_[node_loop_[i]];
+    if (edge && c.edge_id < 0) {
+      const loop::LoopResult& r = c.result;
+      c.edge_id =
+          optimizer_->AddEdge(r.match_id, r.query_id, r.T_m_q, r.information, EdgeKind::kLoop);
+      changed = true;
+    } else if (!edge && c.edge_id >= 0) {
+      optimizer_->RemoveEdge(c.edge_id);
+      c.edge_id = -1;
+      changed = true;
     }
   }
-  c.edge_id = optimizer_->AddEdge(m, q, result.T_m_q, result.information, EdgeKind::kLoop);
-  loops_.push_back(std::move(c));
-  Optimise();
+  // Rule 5: the odometry information follows the drift the kept loops show (10 % hysteresis).
+  const double scale = acceptance_.odometry_scale();
+  if (std::abs(std::log(scale / odometry_scale_)) >= std::log(1.1)) {
+    optimizer_->ScaleInformation(EdgeKind::kOdometry, scale / odometry_scale_);
+    odometry_scale_ = scale;
+    changed = true;
+  }
+  return changed;
+}
+
+bool Pipeline::DecideLoop(const LoopAcceptance::LoopState& s, std::size_t index) {
+  LoopCandidate& c = loops_[index];
+  c.chi2 = s.chi2;
+  const std::string with_drift = " with " + Fixed(acceptance_.drift().pct, 2) + " % drift";
+  if (s.verdict == LoopAcceptance::Verdict::kInconsistent) {
+    c.decision = LoopDecision::kRejectedConsistency;
+    c.reason = "inconsistent with the other loops: consistent with " +
+               std::to_string(s.kept_neighbours) + " of the " + std::to_string(acceptance_.kept()) +
+               " kept loops";
+    return false;
+  }
+  if (s.verdict == LoopAcceptance::Verdict::kOffDrift) {
+    c.decision = LoopDecision::kRejectedOdometry;
+    c.reason = "off the drift its consistent set shows: odometry chi2 " + Fixed(c.chi2, 1) + " > " +
+               Fixed(settings_.pipeline.odometry_chi2, 2) + with_drift + " (correction " +
+               Fixed(c.correction_m, 3) + " m, " + Fixed(c.correction_deg, 2) + " deg)";
+    return false;
+  }
+  // Kept: the backend decides (UpdateDecisions appends its word after the next solve).
+  std::string& base = base_reason_[index];
+  base = "kept: consistent with the " + std::to_string(s.kept_neighbours) + " other kept loops" +
+         (s.check ? "; odometry chi2 " + Fixed(c.chi2, 2) + with_drift
+                  : std::string("; joins tracking segments (no odometry between)"));
+  if (c.edge_id >= 0 && c.decision == LoopDecision::kAccepted) {
+    c.reason = base + ", kept by the backend";
+  }
+  return true;
 }
 
 void Pipeline::Optimise() {
@@ -189,13 +266,7 @@ void Pipeline::UpdateDecisions() {
       continue;
     }
     c.decision = LoopDecision::kAccepted;
-    const KeyframeNode& km = keyframes_[static_cast<std::size_t>(c.result.match_id)];
-    const KeyframeNode& kq = keyframes_[static_cast<std::size_t>(c.result.query_id)];
-    c.reason = std::isfinite(c.chi2)
-                   ? "odometry check chi2 " + Fixed(c.chi2, 2) +
-                         " <= " + Fixed(settings_.pipeline.loop_chi2, 2) + ", kept by the backend"
-                   : "connects tracking segments " + std::to_string(km.segment) + " and " +
-                         std::to_string(kq.segment) + " (no odometry to check against)";
+    c.reason = base_reason_[static_cast<std::size_t>(&c - loops_.data())] + ", kept by the backend";
   }
 }
 
