@@ -9,9 +9,9 @@
 //   furrow_odometry_run LOG OUT.txt [--frames N] [OPTIONS]
 //   furrow_odometry_run sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] [OPTIONS]
 // OPTIONS: --seed N (simulator seed); --sensor KEY=VALUE (a simulator camera key, as furrow
-// simulate --sensor; realistic camera by default); --residual DY,ROLL_DEG,SCALE (resample every right image
-// with that rectification residual first: a miscalibrated rig); --no-correct (measure the
-// residual but do not correct it).
+// simulate --sensor; realistic camera by default); --residual DY,ROLL_DEG,SCALE (resample every
+// right image with that rectification residual first: a miscalibrated rig); --no-correct (measure
+// the residual but do not correct it).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>

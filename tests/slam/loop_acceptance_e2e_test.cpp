@@ -35,6 +35,7 @@ const vocab::Vocabulary& Vocabulary() {
 
 sim::SimConfig IssueLog() {
   sim::SimConfig c;
+  c.sensor = sim::PresetModel(sim::SensorPreset::kIdeal);  // the issue's log, as simulated then
   c.seed = 4;
   c.scale = 0.5;
   c.duration_s = 60.0;
