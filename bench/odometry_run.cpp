@@ -8,7 +8,8 @@
 // rectification residual as the frontend estimated it.
 //   furrow_odometry_run LOG OUT.txt [--frames N] [OPTIONS]
 //   furrow_odometry_run sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] [OPTIONS]
-// OPTIONS: --seed N (simulator seed); --sensor KEY=VALUE (a simulator camera key, as furrow
+// OPTIONS: --seed N (simulator seed); --camera realistic|ideal (the simulator's camera preset,
+// realistic by default); --sensor KEY=VALUE (a simulator camera key, as furrow
 // simulate --sensor; realistic camera by default); --residual DY,ROLL_DEG,SCALE (resample every
 // right image with that rectification residual first: a miscalibrated rig); --no-correct (measure
 // the residual but do not correct it).
@@ -41,11 +42,12 @@ using furrow::StereoFrame;
 /// Frames from either a dataset folder or the simulator.
 class Source {
  public:
-  Source(const std::string& spec, std::uint64_t seed,
+  Source(const std::string& spec, std::uint64_t seed, furrow::sim::SensorPreset camera,
          const std::vector<std::pair<std::string, double>>& sensor) {
     if (spec.rfind("sim:", 0) == 0) {
       furrow::sim::SimConfig config;
       config.seed = seed;
+      config.sensor = furrow::sim::PresetModel(camera);
       for (const auto& [key, value] : sensor) {
         bool known = false;
         for (const auto& f : furrow::sim::SensorModelFields()) {
@@ -122,6 +124,7 @@ struct Options {
   std::uint64_t seed = 1;
   std::optional<furrow::frontend::RectificationResidual> residual;
   bool correct = true;
+  furrow::sim::SensorPreset camera = furrow::sim::SensorPreset::kRealistic;
   std::vector<std::pair<std::string, double>> sensor;  ///< simulator camera keys overridden
 };
 
@@ -137,7 +140,7 @@ cv::Mat Miscalibrate(const cv::Mat& right, const furrow::StereoCamera& camera,
 }
 
 int Run(const std::string& spec, const std::string& out, const Options& options) {
-  const Source source(spec, options.seed, options.sensor);
+  const Source source(spec, options.seed, options.camera, options.sensor);
   furrow::frontend::FrontendConfig config;
   config.rectification.correct = options.correct;
   furrow::frontend::Odometry odometry(source.Camera(), config);
@@ -191,7 +194,8 @@ int Run(const std::string& spec, const std::string& out, const Options& options)
 int main(int argc, char** argv) {
   const char* usage =
       "usage: furrow_odometry_run LOG|sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] "
-      "[--seed N] [--sensor KEY=VALUE]... [--residual DY,ROLL_DEG,SCALE] [--no-correct]\n";
+      "[--seed N] [--camera realistic|ideal] [--sensor KEY=VALUE]... [--residual "
+      "DY,ROLL_DEG,SCALE] [--no-correct]\n";
   if (argc < 3) {
     std::fprintf(stderr, "%s", usage);
     return 2;
@@ -213,6 +217,10 @@ int main(int argc, char** argv) {
         }
         r.roll_rad = roll_deg * M_PI / 180.0;
         options.residual = r;
+      } else if (arg == "--camera" && has_value) {
+        const auto preset = furrow::EnumFromName(furrow::sim::kSensorPresetNames, argv[++i]);
+        if (!preset) throw furrow::InputError("--camera", "", "expected realistic or ideal");
+        options.camera = *preset;
       } else if (arg == "--sensor" && has_value) {
         const std::string kv = argv[++i];
         const std::size_t eq = kv.find('=');

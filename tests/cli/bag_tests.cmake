@@ -2,6 +2,8 @@
 # and a copy of it cut short like a recording stopped by a power loss.
 set(EVO_BAG ${SHARED_DATA}/rosbag/evo_ROS_example.bag)
 set(BAG_OUT ${CMAKE_CURRENT_BINARY_DIR}/bag)
+# Made now: the tests that write into it do not depend on each other's order.
+file(MAKE_DIRECTORY ${BAG_OUT})
 if(NOT FURROW_HAVE_ROSBAG)
   furrow_cli_test(bag_unavailable 2 ARGS bag info ${EVO_BAG}
     ERR "without ROS1 bag support.*install librosbag-storage-dev" ERR_LINES 1)
