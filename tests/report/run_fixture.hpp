@@ -1,8 +1,9 @@
 // The two short simulated runs the `furrow run` output tests share (3 s at scale 0.25, rendered
 // once for the RunReport suite): loops off with one unreadable frame, and loops on with the
 // shipped vocabulary and a loop detector relaxed so that the short straight log closes loops
-// between nearby keyframes, half of its verified loops given an injected aliased twin. Both evaluated against the simulator's truth; the RunInfo carries
-// user-controlled strings with every character HTML must escape.
+// between nearby keyframes, half of its verified loops given an injected aliased twin. Both
+// evaluated against the simulator's truth; the RunInfo carries user-controlled strings with every
+// character HTML must escape.
 #pragma once
 
 #include <gtest/gtest.h>
