@@ -18,7 +18,7 @@
 namespace furrow::report {
 namespace {
 
-constexpr double kPlotW = 760.0, kPlotH = 520.0, kMargin = 56.0;
+constexpr double kPlotW = 760.0, kPlotH = 520.0, kPlotMargin = 56.0;
 
 /// A number on the page: `digits` decimals, a dash when not finite.
 std::string Cell(double v, int digits) {
@@ -61,11 +61,11 @@ Plane ChoosePlane(const std::vector<Eigen::Vector3d>& points) {
   return plane;
 }
 
-struct View {
+struct RunMapView {
   Eigen::Vector2d lo, hi;
   double scale = 1.0;
   Eigen::Vector2d operator()(const Eigen::Vector2d& p) const {
-    return {kMargin + (p.x() - lo.x()) * scale, kMargin + (hi.y() - p.y()) * scale};
+    return {kPlotMargin + (p.x() - lo.x()) * scale, kPlotMargin + (hi.y() - p.y()) * scale};
   }
 };
 
@@ -128,7 +128,7 @@ std::string MapSvg(const MapData& d) {
   all.insert(all.end(), d.odometry.begin(), d.odometry.end());
   all.insert(all.end(), d.corrected.begin(), d.corrected.end());
   const Plane plane = ChoosePlane(d.gt.empty() ? all : d.gt);
-  View view;
+  RunMapView view;
   view.lo = Eigen::Vector2d::Constant(1e300);
   view.hi = -view.lo;
   for (const Eigen::Vector3d& p : all) {
@@ -137,7 +137,8 @@ std::string MapSvg(const MapData& d) {
   }
   if (all.empty()) view.lo = view.hi = Eigen::Vector2d::Zero();
   const Eigen::Vector2d span = (view.hi - view.lo).cwiseMax(1.0);
-  view.scale = std::min((kPlotW - 2 * kMargin) / span.x(), (kPlotH - 2 * kMargin) / span.y());
+  view.scale =
+      std::min((kPlotW - 2 * kPlotMargin) / span.x(), (kPlotH - 2 * kPlotMargin) / span.y());
   SvgWriter svg(kPlotW, kPlotH + 40);
   svg.Rect(0, 0, kPlotW, kPlotH + 40, {"none", 1.0, "white", ""});
   const auto curve = [&](const std::vector<Eigen::Vector3d>& pts, const SvgStyle& style) {
@@ -156,7 +157,7 @@ std::string MapSvg(const MapData& d) {
   }
   const char* axes = "xyz";
   const double y = kPlotH + 14;
-  svg.Text(kMargin, 20,
+  svg.Text(kPlotMargin, 20,
            std::string("from above: world ") + axes[plane.a] + " (right) and " + axes[plane.b] +
                " (up), metres",
            {12.0, "start", "#222", true, 0.0});
@@ -169,25 +170,25 @@ std::string MapSvg(const MapData& d) {
       {"#d73027", "harmful"},
       {"#9b59b6", "rejected (dashed)"},
   }};
-  double x = kMargin;
+  double x = kPlotMargin;
   for (const auto& [colour, label] : legend) {
     svg.Line(x, y, x + 18, y, {colour, 3.0, "none", ""});
     svg.Text(x + 22, y + 4, label, {11.0, "start", "#333", false, 0.0});
     x += 30 + 6.2 * static_cast<double>(std::string(label).size());
   }
   const double bar_m = NiceStep(span.x() / 5.0);
-  svg.Line(kPlotW - kMargin - bar_m * view.scale, kPlotH - 20, kPlotW - kMargin, kPlotH - 20,
-           {"#222", 2.0, "none", ""});
+  svg.Line(kPlotW - kPlotMargin - bar_m * view.scale, kPlotH - 20, kPlotW - kPlotMargin,
+           kPlotH - 20, {"#222", 2.0, "none", ""});
   char label[32];
   std::snprintf(label, sizeof(label), "%g m", bar_m);
-  svg.Text(kPlotW - kMargin, kPlotH - 26, label, {11.0, "end", "#222", false, 0.0});
+  svg.Text(kPlotW - kPlotMargin, kPlotH - 26, label, {11.0, "end", "#222", false, 0.0});
   return svg.Finish();
 }
 
 std::string ErrorOverTimeSvg(const slam::RunEvaluation& e) {
   SvgWriter svg(kPlotW, 300);
   svg.Rect(0, 0, kPlotW, 300, {"none", 1.0, "white", ""});
-  const double x0 = kMargin, x1 = kPlotW - 20, y0 = 30, y1 = 250;
+  const double x0 = kPlotMargin, x1 = kPlotW - 20, y0 = 30, y1 = 250;
   double t_lo = 1e300, t_hi = -1e300, e_hi = 1e-3;
   for (const eval::EvalResult* r : {&e.odometry, &e.loops}) {
     for (const eval::ErrorSample& s : r->errors) {
