@@ -55,3 +55,11 @@ endif()
 add_executable(furrow_loop_decision_bench loop_decision_bench.cpp)
 target_link_libraries(furrow_loop_decision_bench PRIVATE furrow_slam)
 furrow_target_settings(furrow_loop_decision_bench)
+
+# furrow_calibration_bench [--seed N] [--scale S] [--duration-s T] [--residual DY,ROLL_DEG]: the
+# pipeline with loops on one field rendered ideal, realistic and miscalibrated (corrected and
+# not): odometry drift, ATE, loops accepted, the rectification residual estimated.
+add_executable(furrow_calibration_bench calibration_bench.cpp)
+target_link_libraries(furrow_calibration_bench PRIVATE furrow_slam furrow_sim furrow_eval furrow_vocab)
+target_compile_definitions(furrow_calibration_bench PRIVATE FURROW_SOURCE_TREE="${PROJECT_SOURCE_DIR}")
+furrow_target_settings(furrow_calibration_bench)
