@@ -91,9 +91,10 @@ int main(int argc, char** argv) {
   }
   try {
     const furrow::vocab::Vocabulary vocabulary = furrow::vocab::ReadVocabulary(vocab_path);
-    std::printf("field, seed %llu, scale %g, %g s; miscalibrated: %g px, %g deg\n",
-                static_cast<unsigned long long>(config.seed), config.scale, config.duration_s, dy,
-                roll);
+    std::printf(
+        "field, seed %llu, scale %g, %g s; miscalibrated: right camera %g px (at scale 1) lower, "
+        "rolled %g deg\n",
+        static_cast<unsigned long long>(config.seed), config.scale, config.duration_s, dy, roll);
     const furrow::sim::SensorModel ideal =
         furrow::sim::PresetModel(furrow::sim::SensorPreset::kIdeal);
     const furrow::sim::SensorModel realistic =
