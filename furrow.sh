@@ -5,9 +5,10 @@
 #                      loops, write furrow-demo/ (report.html, metrics.json, ...)
 #   ./furrow.sh test   install what is missing (also chromium, for the report's browser test),
 #                      build, run the whole test suite: the Release build's tests, then the unit
-#                      tests again under ASan + UBSan (Debug, unity build of the libraries,
-#                      benchmarks not built)
+#                      tests again under ASan + UBSan (Debug, benchmarks not built)
 #   ./furrow.sh build  install what is missing and build Release only
+# Every build here is a unity build (-DFURROW_UNITY=ON: libraries and tests, 8 sources a batch),
+# about a quarter less time from scratch.
 # Installing is idempotent: packages already present are not touched, and nothing is printed.
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -42,7 +43,7 @@ configure() {  # configure DIR BUILD_TYPE [extra cmake args]
 }
 
 build_release() {
-  configure "$BUILD_DIR" Release
+  configure "$BUILD_DIR" Release -DFURROW_UNITY=ON
   cmake --build "$BUILD_DIR" -j "$JOBS" "$@"
 }
 

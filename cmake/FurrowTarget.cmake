@@ -50,10 +50,10 @@ endfunction()
 
 # furrow_library(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...): one CMake library per module,
 # headers in <module>/include/furrow/<module>/.
-# -DFURROW_UNITY=ON compiles each library as a few unity sources (8 files each): the
-# sanitizer pass of `./furrow.sh test` uses it, a third less build time. Sources must therefore
-# not define the same name twice in their anonymous namespaces within one library.
-option(FURROW_UNITY "Unity build of the libraries (8 sources per batch)" OFF)
+# -DFURROW_UNITY=ON compiles each library and test executable as a few unity sources (8 files
+# each): `./furrow.sh` builds that way, about a quarter less time from scratch. Sources must
+# therefore not define the same name twice in their anonymous namespaces within one target.
+option(FURROW_UNITY "Unity build of the libraries and tests (8 sources per batch)" OFF)
 function(furrow_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(${name} ${ARG_SOURCES})
@@ -95,6 +95,9 @@ function(furrow_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # "support/..."
   furrow_test_settings(${name})
   furrow_test_pch(${name})
+  if(FURROW_UNITY)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
   if(skip_e2e)
     return()
   endif()

@@ -8,7 +8,7 @@ namespace {
 
 using namespace testing;
 
-const cv::Size kSize(160, 120);
+const cv::Size kEurocSize(160, 120);
 constexpr std::int64_t kT0 = 1403715273262142976;
 constexpr std::int64_t kMs = 1000000;
 
@@ -22,10 +22,10 @@ struct Rig {
 
 void WriteEuroc(const fs::path& dir, const Rig& rig, const std::vector<std::int64_t>& ns0,
                 const std::vector<std::int64_t>& ns1) {
-  WriteEurocCamera(dir / "mav0" / "cam0", ns0, kSize,
-                   EurocSensorYaml(rig.T_B_c0, kSize, 100, 80, 60));
-  WriteEurocCamera(dir / "mav0" / "cam1", ns1, kSize,
-                   EurocSensorYaml(rig.T_B_c1(), kSize, 101, 78, 61, {-0.01, 0.002, 0, 0}));
+  WriteEurocCamera(dir / "mav0" / "cam0", ns0, kEurocSize,
+                   EurocSensorYaml(rig.T_B_c0, kEurocSize, 100, 80, 60));
+  WriteEurocCamera(dir / "mav0" / "cam1", ns1, kEurocSize,
+                   EurocSensorYaml(rig.T_B_c1(), kEurocSize, 101, 78, 61, {-0.01, 0.002, 0, 0}));
 }
 
 std::vector<std::int64_t> Stamps(std::initializer_list<std::int64_t> ms) {
@@ -78,11 +78,11 @@ TEST(Euroc, RectifiesWithOpenCv) {
   EXPECT_EQ(c.fx, c.fy);
   EXPECT_GT(c.fx, 80.0);
   EXPECT_LT(c.fx, 130.0);
-  EXPECT_EQ(c.width, kSize.width);
+  EXPECT_EQ(c.width, kEurocSize.width);
   const StereoFrame frame = dataset->Frame(1);
   EXPECT_EQ(frame.left.type(), CV_8UC1);
-  EXPECT_EQ(frame.right.size(), kSize);
-  EXPECT_GT(cv::norm(frame.left, Texture(kSize, 1), cv::NORM_INF), 0.0);  // remapped
+  EXPECT_EQ(frame.right.size(), kEurocSize);
+  EXPECT_GT(cv::norm(frame.left, Texture(kEurocSize, 1), cv::NORM_INF), 0.0);  // remapped
 }
 
 TEST(Euroc, BodyGroundTruthIsExpressedForTheRectifiedLeftCamera) {

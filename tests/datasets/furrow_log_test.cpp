@@ -12,12 +12,12 @@ namespace {
 
 using namespace testing;
 
-const cv::Size kSize(64, 48);
+const cv::Size kLogSize(64, 48);
 
 TEST(FurrowLog, ReadsFramesCameraAndGroundTruth) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 3, TestCamera(kSize));
-  WriteImage(dir.path() / "left" / IndexName(1), Texture(kSize, 5, /*color=*/true));
+  WriteFurrowLog(dir.path(), 3, TestCamera(kLogSize));
+  WriteImage(dir.path() / "left" / IndexName(1), Texture(kLogSize, 5, /*color=*/true));
   const Trajectory gt = TestTrajectory(3, 1.0, 0.1);
   WriteTrajectory(dir / "groundtruth.txt", gt, TrajectoryFormat::kTum);
 
@@ -26,13 +26,13 @@ TEST(FurrowLog, ReadsFramesCameraAndGroundTruth) {
   ASSERT_EQ(dataset->Size(), 3u);
   EXPECT_NEAR(dataset->Stamp(2), 1.2, 1e-9);
   EXPECT_EQ(dataset->Camera().baseline_m, 0.1);
-  EXPECT_EQ(dataset->Camera().width, kSize.width);
+  EXPECT_EQ(dataset->Camera().width, kLogSize.width);
   const StereoFrame frame = dataset->Frame(1);
   EXPECT_EQ(frame.index, 1u);
   EXPECT_EQ(frame.left.type(), CV_8UC1);
   EXPECT_EQ(frame.right.type(), CV_8UC1);
-  EXPECT_EQ(frame.left.size(), kSize);
-  EXPECT_EQ(cv::norm(dataset->Frame(0).right, Texture(kSize, 1), cv::NORM_INF), 0.0);
+  EXPECT_EQ(frame.left.size(), kLogSize);
+  EXPECT_EQ(cv::norm(dataset->Frame(0).right, Texture(kLogSize, 1), cv::NORM_INF), 0.0);
   ASSERT_TRUE(dataset->GroundTruth().has_value());
   ASSERT_EQ(dataset->GroundTruth()->size(), 3u);
   EXPECT_LT((dataset->GroundTruth()->at(2).pose.translation() - gt[2].pose.translation()).norm(),
@@ -42,9 +42,9 @@ TEST(FurrowLog, ReadsFramesCameraAndGroundTruth) {
 
 TEST(FurrowLog, InterpolatesGroundTruthOnlyWhereItIsDense) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 4, TestCamera(kSize));  // frames at 1.0, 1.1, 1.2, 1.3
-  Trajectory gt = TestTrajectory(20, 0.995, 0.01);   // covers 0.995 .. 1.185
-  gt.push_back({1.25, gt.back().pose});              // a 65 ms gap around frame 1.2
+  WriteFurrowLog(dir.path(), 4, TestCamera(kLogSize));  // frames at 1.0, 1.1, 1.2, 1.3
+  Trajectory gt = TestTrajectory(20, 0.995, 0.01);      // covers 0.995 .. 1.185
+  gt.push_back({1.25, gt.back().pose});                 // a 65 ms gap around frame 1.2
   WriteTrajectory(dir / "gt.txt", gt, TrajectoryFormat::kTum);
   DatasetOptions options;
   options.ground_truth = dir / "gt.txt";
@@ -64,7 +64,7 @@ TEST(FurrowLog, MissingFolderAndUnknownLayout) {
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenFurrowLog(dir / "nope"); }), {"does not exist"}));
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir.path()); }),
                        {"mav0/", "image_0/", "left/ with times.txt"}));
-  WriteFurrowLog(dir.path(), 2, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 2, TestCamera(kLogSize));
   std::filesystem::remove_all(dir.path() / "right");
   EXPECT_TRUE(
       Contains(InputErrorOf([&] { OpenFurrowLog(dir.path()); }), {"right", "does not exist"}));
@@ -72,7 +72,7 @@ TEST(FurrowLog, MissingFolderAndUnknownLayout) {
 
 TEST(FurrowLog, LeftAndRightCountsMustMatch) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 3, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 3, TestCamera(kLogSize));
   std::filesystem::remove(dir.path() / "right" / IndexName(2));
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenFurrowLog(dir.path()); }),
                        {"right", "2 images", "holds 3", "counts must match"}));
@@ -80,7 +80,7 @@ TEST(FurrowLog, LeftAndRightCountsMustMatch) {
 
 TEST(FurrowLog, StampsMustIncreaseAndMatchTheImages) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 3, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 3, TestCamera(kLogSize));
   WriteText(dir / "times.txt", "1.0\n1.2\n1.1\n");
   EXPECT_TRUE(
       Contains(InputErrorOf([&] { OpenFurrowLog(dir.path()); }), {"times.txt:line 3", "increase"}));
@@ -91,7 +91,7 @@ TEST(FurrowLog, StampsMustIncreaseAndMatchTheImages) {
 
 TEST(FurrowLog, RejectsZeroBaselineCalibration) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 2, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 2, TestCamera(kLogSize));
   WriteText(dir / "calib.yaml",
             "camera:\n  model: rectified_stereo\n  width: 64\n  height: 48\n  fx: 50\n  fy: 50\n"
             "  cx: 32\n  cy: 24\n  baseline_m: 0\n");
@@ -101,7 +101,7 @@ TEST(FurrowLog, RejectsZeroBaselineCalibration) {
 
 TEST(FurrowLog, BadImagesFailAtFrame) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 4, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 4, TestCamera(kLogSize));
   WriteText(dir.path() / "right" / IndexName(1), "");
   WriteText(dir.path() / "left" / IndexName(2), "not a png at all");
   const auto dataset = OpenFurrowLog(dir.path());
@@ -117,7 +117,7 @@ TEST(FurrowLog, BadImagesFailAtFrame) {
 
 TEST(FurrowLog, ImageSizeMustMatchCalibration) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 2, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 2, TestCamera(kLogSize));
   WriteImage(dir.path() / "left" / IndexName(1), Texture(cv::Size(80, 48), 3));
   const auto dataset = OpenFurrowLog(dir.path());
   EXPECT_TRUE(Contains(InputErrorOf([&] { dataset->Frame(1); }),
@@ -126,13 +126,13 @@ TEST(FurrowLog, ImageSizeMustMatchCalibration) {
 
 TEST(FurrowLog, RejectsEmptySequence) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 0, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 0, TestCamera(kLogSize));
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir.path()); }), {"empty sequence"}));
 }
 
 TEST(FurrowLog, RejectsNanInGroundTruth) {
   TempDir dir;
-  WriteFurrowLog(dir.path(), 2, TestCamera(kSize));
+  WriteFurrowLog(dir.path(), 2, TestCamera(kLogSize));
   WriteText(dir / "groundtruth.txt", "1.0 0 0 0 0 0 0 1\n1.1 0 NaN 0 0 0 0 1\n");
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenFurrowLog(dir.path()); }),
                        {"groundtruth.txt:line 2", "not finite"}));

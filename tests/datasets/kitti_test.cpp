@@ -9,7 +9,7 @@ namespace {
 
 using namespace testing;
 
-const cv::Size kSize(64, 48);
+const cv::Size kKittiSize(64, 48);
 
 DatasetOptions WithGroundTruth(const std::string& path) {
   DatasetOptions options;
@@ -19,7 +19,7 @@ DatasetOptions WithGroundTruth(const std::string& path) {
 
 TEST(Kitti, ReadsSequenceCameraAndGroundTruth) {
   TempDir dir;
-  StereoCamera camera = TestCamera(kSize);
+  StereoCamera camera = TestCamera(kKittiSize);
   camera.fy = 51.0;
   camera.cy = 23.5;
   WriteKitti(dir.path(), 3, camera);
@@ -38,7 +38,7 @@ TEST(Kitti, ReadsSequenceCameraAndGroundTruth) {
   EXPECT_NEAR(c.baseline_m, 0.1, 1e-12);
   EXPECT_EQ(c.width, 64);
   EXPECT_EQ(c.height, 48);
-  EXPECT_EQ(dataset->Frame(2).left.size(), kSize);
+  EXPECT_EQ(dataset->Frame(2).left.size(), kKittiSize);
   ASSERT_EQ(dataset->GroundTruth()->size(), 3u);
   EXPECT_NEAR(dataset->GroundTruth()->at(2).t_s, 0.2, 1e-12);
   EXPECT_FALSE(OpenKitti(dir.path())->GroundTruth().has_value());
@@ -46,7 +46,7 @@ TEST(Kitti, ReadsSequenceCameraAndGroundTruth) {
 
 TEST(Kitti, GroundTruthNeedsOnePosePerFrame) {
   TempDir dir;
-  WriteKitti(dir.path(), 3, TestCamera(kSize));
+  WriteKitti(dir.path(), 3, TestCamera(kKittiSize));
   WriteTrajectory(dir / "00.txt", TestTrajectory(2, 0.0, 1.0), TrajectoryFormat::kKitti);
   EXPECT_TRUE(
       Contains(InputErrorOf([&] { OpenKitti(dir.path(), WithGroundTruth(dir / "00.txt")); }),
@@ -59,8 +59,8 @@ TEST(Kitti, GroundTruthNeedsOnePosePerFrame) {
 
 TEST(Kitti, RejectsBadCalibration) {
   TempDir dir;
-  WriteKitti(dir.path(), 2, TestCamera(kSize));
-  StereoCamera flat = TestCamera(kSize);
+  WriteKitti(dir.path(), 2, TestCamera(kKittiSize));
+  StereoCamera flat = TestCamera(kKittiSize);
   flat.baseline_m = 0.0;
   WriteText(dir / "calib.txt", KittiCalib(flat));
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenKitti(dir.path()); }),
@@ -77,7 +77,7 @@ TEST(Kitti, RejectsBadCalibration) {
 
 TEST(Kitti, LeftAndRightCountsMustMatch) {
   TempDir dir;
-  WriteKitti(dir.path(), 3, TestCamera(kSize));
+  WriteKitti(dir.path(), 3, TestCamera(kKittiSize));
   std::filesystem::remove(dir.path() / "image_0" / IndexName(0));
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenKitti(dir.path()); }),
                        {"image_1", "3 images", "image_0 holds 2"}));
@@ -85,7 +85,7 @@ TEST(Kitti, LeftAndRightCountsMustMatch) {
 
 TEST(Kitti, ImageSizesMustAgree) {
   TempDir dir;
-  WriteKitti(dir.path(), 2, TestCamera(kSize));
+  WriteKitti(dir.path(), 2, TestCamera(kKittiSize));
   WriteImage(dir.path() / "image_1" / IndexName(1), Texture(cv::Size(64, 40), 9));
   const auto dataset = OpenKitti(dir.path());
   EXPECT_TRUE(Contains(InputErrorOf([&] { dataset->Frame(1); }),
@@ -95,7 +95,7 @@ TEST(Kitti, ImageSizesMustAgree) {
 TEST(Kitti, RejectsMissingFolderAndEmptySequence) {
   TempDir dir;
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenKitti(dir / "seq"); }), {"seq", "does not exist"}));
-  WriteKitti(dir.path(), 0, TestCamera(kSize));
+  WriteKitti(dir.path(), 0, TestCamera(kKittiSize));
   std::filesystem::create_directories(dir.path() / "image_0");
   std::filesystem::create_directories(dir.path() / "image_1");
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir.path()); }), {"empty sequence"}));

@@ -40,12 +40,12 @@ StereoCamera CameraFor(const RealPair& pair, cv::Size size) {
   return c;
 }
 
-struct Score {
+struct RealPairScore {
   std::size_t matches = 0, with_reference = 0, within_1px = 0;
   double median_error = 0.0;
 };
 
-Score Evaluate(const RealPair& pair) {
+RealPairScore Evaluate(const RealPair& pair) {
   const cv::Mat left = cv::imread(pair.left.string(), cv::IMREAD_GRAYSCALE);
   const cv::Mat right = cv::imread(pair.right.string(), cv::IMREAD_GRAYSCALE);
   const cv::Mat reference = cv::imread(pair.reference.string(), cv::IMREAD_UNCHANGED);
@@ -57,7 +57,7 @@ Score Evaluate(const RealPair& pair) {
   config.max_depth_m = camera.Bf() / pair.min_disparity_px;
   const StereoFeatureSets f = ExtractOrbStereo(left, right, OrbConfig{});
   const StereoFeatures m = MatchStereo(f.left, f.right, left, right, camera, config);
-  Score s;
+  RealPairScore s;
   s.matches = m.size();
   std::vector<double> errors;
   for (std::size_t k = 0; k < m.size(); ++k) {
@@ -87,7 +87,7 @@ void ExpectAccurate(const RealPair& pair, double min_fraction) {
   for (const auto& file : {pair.left, pair.right, pair.reference}) {
     if (!std::filesystem::exists(file)) GTEST_SKIP() << file << " absent (real-data test)";
   }
-  const Score s = Evaluate(pair);
+  const RealPairScore s = Evaluate(pair);
   ASSERT_GT(s.with_reference, 400u);
   EXPECT_GT(static_cast<double>(s.within_1px),
             min_fraction * static_cast<double>(s.with_reference));

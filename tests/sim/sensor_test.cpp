@@ -10,6 +10,7 @@
 #include "furrow/core/errors.hpp"
 #include "furrow/sim/simulator.hpp"
 #include "sensor.hpp"
+#include "support/images.hpp"
 
 namespace furrow::sim {
 namespace {
@@ -27,11 +28,6 @@ SimConfig Config(const SensorModel& model, double scale = 0.25) {
   c.duration_s = 12.0;
   c.threads = 1;
   return c;
-}
-
-bool Same(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() &&
-         std::equal(a.datastart, a.dataend, b.datastart);
 }
 
 std::uint64_t Fnv(const cv::Mat& image, std::uint64_t h = 1469598103934665603ULL) {
@@ -147,7 +143,7 @@ TEST(SensorModel, RightGainIsTheRatioAndExposureDriftsSmoothly) {
   gains.right_gain = 0.95;
   const SimFrame a = Simulator(Config(Ideal())).Render(kFrame);
   const SimFrame b = Simulator(Config(gains)).Render(kFrame);
-  EXPECT_TRUE(Same(a.stereo.left, b.stereo.left));
+  EXPECT_TRUE(furrow::testing::SameImage(a.stereo.left, b.stereo.left));
   const cv::Rect all(0, 0, a.stereo.right.cols, a.stereo.right.rows);
   EXPECT_NEAR(MeanRatio(a.stereo.right, b.stereo.right, all), 0.95, 0.005);
 
@@ -224,8 +220,8 @@ TEST(MotionBlur, ExposureEndsFollowTheTrajectory) {
   SensorModel blurred = Ideal();
   blurred.exposure_ms = 50.0;
   const SimFrame a = sim.Render(kFrame), b = Simulator(Config(blurred)).Render(kFrame);
-  EXPECT_TRUE(Same(a.depth, b.depth));
-  EXPECT_FALSE(Same(a.stereo.left, b.stereo.left));
+  EXPECT_TRUE(furrow::testing::SameImage(a.depth, b.depth));
+  EXPECT_FALSE(furrow::testing::SameImage(a.stereo.left, b.stereo.left));
   EXPECT_EQ(a.T_w_c.Matrix4(), b.T_w_c.Matrix4());
 }
 
@@ -258,7 +254,7 @@ TEST(SensorModel, RectificationResidualMovesTheRightImageOnly) {
   const Simulator ideal_sim(Config(Ideal(), 0.5));
   const SimFrame a = ideal_sim.Render(kFrame);
   const SimFrame b = Simulator(Config(residual, 0.5)).Render(kFrame);
-  EXPECT_TRUE(Same(a.stereo.left, b.stereo.left));
+  EXPECT_TRUE(furrow::testing::SameImage(a.stereo.left, b.stereo.left));
   const StereoCamera& cam = ideal_sim.Camera();
   const double dy = 2.0, roll = std::acos(-1.0) / 180.0, m = 0.005;
   const cv::Rect inner(8, 8, cam.width - 16, cam.height - 16);
@@ -283,11 +279,11 @@ TEST(SensorModel, RealisticImagesDoNotDependOnTheThreadCount) {
   SimConfig one = Config(SensorModel{}), three = one;
   three.threads = 3;
   const SimFrame a = Simulator(one).Render(kFrame), b = Simulator(three).Render(kFrame);
-  EXPECT_TRUE(Same(a.stereo.left, b.stereo.left));
-  EXPECT_TRUE(Same(a.stereo.right, b.stereo.right));
+  EXPECT_TRUE(furrow::testing::SameImage(a.stereo.left, b.stereo.left));
+  EXPECT_TRUE(furrow::testing::SameImage(a.stereo.right, b.stereo.right));
   const SimFrame ideal = Simulator(Config(Ideal())).Render(kFrame);
-  EXPECT_FALSE(Same(a.stereo.left, ideal.stereo.left));
-  EXPECT_FALSE(Same(a.stereo.right, ideal.stereo.right));
+  EXPECT_FALSE(furrow::testing::SameImage(a.stereo.left, ideal.stereo.left));
+  EXPECT_FALSE(furrow::testing::SameImage(a.stereo.right, ideal.stereo.right));
 }
 
 TEST(SensorModel, BadValuesAreRejectedByKey) {

@@ -9,6 +9,7 @@
 #include "furrow/core/errors.hpp"
 #include "furrow/sim/simulator.hpp"
 #include "sim_fixture.hpp"
+#include "support/images.hpp"
 
 namespace furrow::sim {
 namespace {
@@ -21,11 +22,6 @@ SimConfig Short(std::uint64_t seed = 1, int threads = 0) {
   c.duration_s = 2.0;
   c.threads = threads;
   return c;
-}
-
-bool Same(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() &&
-         std::equal(a.datastart, a.dataend, b.datastart);
 }
 
 TEST(SimConfig, RejectsOutOfRangeValues) {
@@ -111,13 +107,13 @@ TEST(Determinism, SameSeedGivesByteIdenticalFramesAtAnyThreadCount) {
   const Simulator a(Short(1, 1)), b(Short(1, 2));
   for (std::size_t i : {0u, 13u}) {
     const SimFrame fa = a.Render(i), fb = b.Render(i);
-    EXPECT_TRUE(Same(fa.stereo.left, fb.stereo.left)) << "frame " << i;
-    EXPECT_TRUE(Same(fa.stereo.right, fb.stereo.right)) << "frame " << i;
-    EXPECT_TRUE(Same(fa.depth, fb.depth)) << "frame " << i;
-    EXPECT_TRUE(Same(fa.surface, fb.surface)) << "frame " << i;
+    EXPECT_TRUE(furrow::testing::SameImage(fa.stereo.left, fb.stereo.left)) << "frame " << i;
+    EXPECT_TRUE(furrow::testing::SameImage(fa.stereo.right, fb.stereo.right)) << "frame " << i;
+    EXPECT_TRUE(furrow::testing::SameImage(fa.depth, fb.depth)) << "frame " << i;
+    EXPECT_TRUE(furrow::testing::SameImage(fa.surface, fb.surface)) << "frame " << i;
     EXPECT_EQ(fa.T_w_c.Matrix4(), fb.T_w_c.Matrix4());
   }
-  EXPECT_TRUE(Same(a.TopDownMap(), b.TopDownMap()));
+  EXPECT_TRUE(furrow::testing::SameImage(a.TopDownMap(), b.TopDownMap()));
   EXPECT_EQ(a.Parameters(), b.Parameters());
 }
 
@@ -131,9 +127,9 @@ TEST(Determinism, ConcurrentRenderCallsOnOneSimulatorAgree) {
   for (std::thread& t : callers)
     t.join();
   for (const SimFrame& f : frames) {
-    EXPECT_TRUE(Same(f.stereo.left, alone.stereo.left));
-    EXPECT_TRUE(Same(f.stereo.right, alone.stereo.right));
-    EXPECT_TRUE(Same(f.depth, alone.depth));
+    EXPECT_TRUE(furrow::testing::SameImage(f.stereo.left, alone.stereo.left));
+    EXPECT_TRUE(furrow::testing::SameImage(f.stereo.right, alone.stereo.right));
+    EXPECT_TRUE(furrow::testing::SameImage(f.depth, alone.depth));
   }
 }
 
@@ -143,15 +139,16 @@ TEST(Determinism, SensorNoiseAndExposureAreSeededToo) {
   c.sensor.exposure_jitter = 0.1;
   const Simulator a(c), b(c);
   const SimFrame fa = a.Render(3), fb = b.Render(3);
-  EXPECT_TRUE(Same(fa.stereo.left, fb.stereo.left));
+  EXPECT_TRUE(furrow::testing::SameImage(fa.stereo.left, fb.stereo.left));
   const SimFrame clean = Simulator(Short()).Render(3);
-  EXPECT_FALSE(Same(fa.stereo.left, clean.stereo.left));
-  EXPECT_TRUE(Same(fa.depth, clean.depth));  // the sensor does not move the world
+  EXPECT_FALSE(furrow::testing::SameImage(fa.stereo.left, clean.stereo.left));
+  EXPECT_TRUE(
+      furrow::testing::SameImage(fa.depth, clean.depth));  // the sensor does not move the world
 }
 
 TEST(Determinism, AnotherSeedGivesAnotherWorld) {
   const SimFrame a = Simulator(Short(1)).Render(5), b = Simulator(Short(2)).Render(5);
-  EXPECT_FALSE(Same(a.stereo.left, b.stereo.left));
+  EXPECT_FALSE(furrow::testing::SameImage(a.stereo.left, b.stereo.left));
   EXPECT_GT(cv::norm(a.stereo.left, b.stereo.left, cv::NORM_L1) / a.stereo.left.total(), 2.0);
 }
 
