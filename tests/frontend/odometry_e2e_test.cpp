@@ -138,9 +138,9 @@ void ExpectConsistentInformation(const SimRun& run) {
 
 // The distinctive control at scale 0.5, the whole 180 s (460 m: KITTI drift over segments of 100
 // to 400 m; on the first 90 s alone only the short segments remain and its rotation drift
-// exceeds 0.5 deg/100 m). The same checks on the default field run in
-// tests/slam/pipeline_e2e_test.cpp, on the pipeline's own odometry (the field is rendered once
-// for both). Full scale (1024x544) is run by bench/odometry_run.
+// exceeds 0.5 deg/100 m). The field and the orchard on the realistic camera run through the
+// pipeline in tests/slam/pipeline_e2e_test.cpp. Full scale (1024x544) is run by
+// bench/odometry_run.
 TEST(OdometrySim, DistinctiveAtHalfScaleDriftsLessThanOnePercent) {
   const SimRun distinctive = RunSimulator(sim::Scenario::kDistinctive, 0.5);
   ExpectAccurate(distinctive, "distinctive, scale 0.5");
