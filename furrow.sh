@@ -4,8 +4,8 @@
 #                      default field (cached in build/sim-cache), reconstruct it with and without
 #                      loops, write furrow-demo/ (report.html, metrics.json, ...)
 #   ./furrow.sh test   install what is missing (also chromium, for the report's browser test),
-#                      build, run the whole test suite: the Release build's tests, then the unit
-#                      tests again under ASan + UBSan (Debug, benchmarks not built)
+#                      build, run the whole test suite: the e2e tests in Release, then the unit
+#                      tests under ASan + UBSan (Debug, benchmarks not built)
 #   ./furrow.sh build  install what is missing and build Release only
 # Every build here is a unity build (-DFURROW_UNITY=ON: libraries and tests, 8 sources a batch),
 # about a quarter less time from scratch.
@@ -49,8 +49,9 @@ build_release() {
 
 run_tests() {
   build_release
-  echo "== Release tests"
-  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS"
+  # Every test once: the long end-to-end runs optimised, the unit tests under the sanitizers.
+  echo "== End-to-end tests (Release)"
+  ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -L e2e
   echo "== Unit tests under AddressSanitizer + UndefinedBehaviorSanitizer (Debug)"
   configure "$ASAN_DIR" Debug -DFURROW_SANITIZE=ON -DFURROW_BUILD_BENCH=OFF -DFURROW_UNITY=ON
   cmake --build "$ASAN_DIR" -j "$JOBS"

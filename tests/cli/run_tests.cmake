@@ -74,7 +74,7 @@ endforeach()
 # The 60 s field: loops close, the targets hold, the report loads in a real browser.
 furrow_cli_test(run_field 0 ARGS run ${LOOPS_FIELD} -o ${RUN_OUT}/field --min-loops 1
   --max-ate 0.1 --max-drift-pct 1 CLEAN ${RUN_OUT}/field
-  OUT "loops: [0-9]+ candidates verified, [1-9][0-9]* accepted.*accepted loops: [0-9]+ helpful, [0-9]+ neutral, 0 harmful")
+  OUT "loops: [0-9]+ candidates, [0-9]+ failed the geometric check, [1-9][0-9]* verified: [1-9][0-9]* accepted.*accepted loops: [0-9]+ helpful, [0-9]+ neutral, 0 harmful")
 set_tests_properties(cli.run_field PROPERTIES LABELS e2e FIXTURES_REQUIRED loops_field
                                               FIXTURES_SETUP run_field TIMEOUT 600)
 furrow_cli_test(run_field_drift_missed 3 ARGS run ${LOOPS_FIELD} -o ${RUN_OUT}/field_drift

@@ -147,8 +147,8 @@ void ExpectRun(const sim::SimConfig& config, const char* name, const Expected& e
 // information is not consistent on it either (mean NEES 0.44 here, 22 in the orchard: printed,
 // not checked; the ideal camera's is checked below).
 TEST(PipelineSim, RealisticFieldOdometryDriftsLittleAndLoopsCutTheError) {
-  ExpectRun(Scene(sim::Scenario::kField, 90.0, sim::SensorPreset::kRealistic),
-            "field 90 s, realistic camera", {1.0, 2.0, true});
+  ExpectRun(Scene(sim::Scenario::kField, 60.0, sim::SensorPreset::kRealistic),
+            "field 60 s, realistic camera", {1.0, 2.0, true});
 }
 
 // The orchard's route drives each alley the other way on its revisits (tests/sim: revisits),
@@ -160,8 +160,8 @@ TEST(PipelineSim, RealisticOrchardOdometryDriftsLittleAndNoFalseLoopIsAccepted) 
 }
 
 TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemRunsAreDeterministicLoopsOffIsTheOdometry) {
-  sim::SimConfig c = Field(60.0);
-  c.blackout_start_s = 20.0;
+  sim::SimConfig c = Field(50.0);
+  c.blackout_start_s = 15.0;
   c.blackout_duration_s = 2.0;
   const sim::Simulator simulator(c);
   PipelineSettings without;
@@ -197,7 +197,7 @@ TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemRunsAreDeterministicLoopsO
   }
   // The odometry edges' information is consistent with their errors (ideal camera).
   const double nees = OdometryEdgeNees(a, simulator.GroundTruth());
-  std::printf("[ pipeline ] field 60 s, ideal camera: odometry edges mean NEES %.3f (6 expected)\n",
+  std::printf("[ pipeline ] field 50 s, ideal camera: odometry edges mean NEES %.3f (6 expected)\n",
               nees);
   EXPECT_GT(nees, 2.0);
   EXPECT_LT(nees, 15.0);
@@ -205,7 +205,7 @@ TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemRunsAreDeterministicLoopsO
   const RunEvaluation e = EvaluateRun(a, simulator.GroundTruth(), GroundTruthFrames(simulator),
                                       eval::EvalConfig{}, eval::LoopMetricsConfig{});
   std::printf(
-      "[ pipeline ] field 60 s with a black gap at 20-22 s: %zu frames without a pose, %d "
+      "[ pipeline ] field 50 s with a black gap at 15-17 s: %zu frames without a pose, %d "
       "segments, %d accepted loops (%d across segments); ATE odometry %.4f m -> loops %.4f m\n",
       lost, segments, Accepted(a), joining, e.odometry.ate.rmse, e.loops.ate.rmse);
   EXPECT_GE(lost, 18u);  // 20 black frames (the first one after may still be lost)

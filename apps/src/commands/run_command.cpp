@@ -321,8 +321,13 @@ void PrintSummary(const slam::Pipeline& pipeline, const report::RunInfo& info,
       info.frames, report::TrackedFrames(pipeline), report::LostFrames(pipeline), info.unreadable,
       report::Segments(pipeline), pipeline.keyframes().size(), report::LengthM(pipeline, info));
   std::printf("rectification: %s\n", pipeline.rectification().Describe().c_str());
-  std::printf("loops: %zu candidates verified, %d accepted, %d rejected\n", pipeline.loops().size(),
-              report::AcceptedLoops(pipeline), report::RejectedLoops(pipeline));
+  // Candidates reached the geometric check; those that passed it were accepted or rejected.
+  const int verified = report::AcceptedLoops(pipeline) + report::RejectedLoops(pipeline);
+  std::printf(
+      "loops: %zu candidates, %d failed the geometric check, %d verified: %d accepted, %d "
+      "rejected\n",
+      pipeline.loops().size(), static_cast<int>(pipeline.loops().size()) - verified, verified,
+      report::AcceptedLoops(pipeline), report::RejectedLoops(pipeline));
   if (pipeline.odometry_information_scale() < 1.0) {
     const slam::DriftAllowance& drift = pipeline.loop_acceptance().drift();
     std::printf(
