@@ -142,9 +142,9 @@ void ExpectRun(const sim::SimConfig& config, const char* name, const Expected& e
 
 // The realistic camera (sim/sensor_model.hpp: noise, exposure drift, gain mismatch, vignetting,
 // motion blur, and a rectification residual that the frontend estimates and corrects online).
-// The residual, corrected, still costs rotation drift (issue 17: 1.19 deg/100 m on this field
-// against 0.17 on the ideal camera's 60 s), hence the rotation limit of 2. The odometry's edge
-// information is not consistent on it either (mean NEES 0.44 here, 22 in the orchard: printed,
+// The residual, corrected, still costs rotation drift (issue 17: 1.28 deg/100 m on this field
+// against 0.17 with the ideal camera), hence the rotation limit of 2. The odometry's edge
+// information is not consistent on it either (mean NEES 0.44 here, 24 in the orchard: printed,
 // not checked; the ideal camera's is checked below).
 TEST(PipelineSim, RealisticFieldOdometryDriftsLittleAndLoopsCutTheError) {
   ExpectRun(Scene(sim::Scenario::kField, 60.0, sim::SensorPreset::kRealistic),
