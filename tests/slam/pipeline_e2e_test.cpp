@@ -1,7 +1,7 @@
 // End-to-end tests of the pipeline on simulated runs at half scale, fed frame by frame through
 // the streaming API straight from the renderer (no files). On the realistic camera: the field's
 // odometry drifts little and loops cut the ATE to at most 0.3 of the odometry's with no wrong or
-// harmful loop; the orchard (revisits the other way only) accepts no false loop. On the ideal
+// harmful loop; the orchard (no revisit in 60 s) accepts no false loop. On the ideal
 // camera: loops off gives the odometry exactly, two runs are identical, a 2-second black gap
 // splits the run into segments that a loop joins again, the odometry edges' information is
 // consistent. Figures are printed as "[ pipeline ]" lines.
@@ -93,13 +93,13 @@ int Accepted(const Pipeline& p) {
 struct Expected {
   double max_t_err_pct = 1.0;  ///< odometry KITTI drift
   double max_r_err_deg_per_100m = 0.5;
-  bool loops_cut_the_error = true;  ///< same-direction revisits: loops cut the ATE to <= 0.3x
+  bool loops_cut_the_error = true;  ///< the route revisits: loops cut the ATE to <= 0.3x
 };
 
 /// One pipeline with loops over the whole simulated run: every frame tracked, the odometry's
 /// drift within limits, no wrong or harmful loop accepted, and either loops that cut the ATE to
-/// at most 0.3 of the odometry's or (a route without same-direction revisits) a loop-corrected
-/// trajectory no worse than the odometry.
+/// at most 0.3 of the odometry's or (a route without revisits) a loop-corrected trajectory no
+/// worse than the odometry.
 void ExpectRun(const sim::SimConfig& config, const char* name, const Expected& expected) {
   const sim::Simulator simulator(config);
   Pipeline loops(simulator.Camera(), &Vocabulary(), PipelineSettings{});
@@ -151,9 +151,8 @@ TEST(PipelineSim, RealisticFieldOdometryDriftsLittleAndLoopsCutTheError) {
             "field 60 s, realistic camera", {1.0, 2.0, true});
 }
 
-// The orchard's route drives each alley the other way on its revisits (tests/sim: revisits),
-// which a forward stereo pair cannot close: its repeated trees may only give false loops, and
-// none may be accepted.
+// The orchard's first 60 s (156 m) revisit no place (no two ground-truth poses 20 s apart lie
+// within 2 m): its rows of alike trees can only give false loops, and none may be accepted.
 TEST(PipelineSim, RealisticOrchardOdometryDriftsLittleAndNoFalseLoopIsAccepted) {
   ExpectRun(Scene(sim::Scenario::kOrchard, 60.0, sim::SensorPreset::kRealistic),
             "orchard 60 s, realistic camera", {1.0, 2.0, false});
