@@ -13,6 +13,7 @@
 #include "furrow/slam/pipeline.hpp"
 #include "furrow/vocab/io.hpp"
 #include "support/bag_writer.hpp"
+#include "support/trajectories.hpp"
 
 namespace furrow::datasets::testing {
 namespace {
@@ -38,16 +39,6 @@ Result RunPipeline(const Dataset& dataset, const vocab::Vocabulary& vocabulary) 
   for (const slam::LoopCandidate& c : pipeline.loops())
     r.accepted += c.decision == slam::LoopDecision::kAccepted;
   return r;
-}
-
-void ExpectIdentical(const Trajectory& a, const Trajectory& b, const char* what) {
-  ASSERT_EQ(a.size(), b.size()) << what;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].t_s, b[i].t_s) << what << " pose " << i;
-    ASSERT_EQ(a[i].pose.translation(), b[i].pose.translation()) << what << " pose " << i;
-    ASSERT_EQ(a[i].pose.quaternion().coeffs(), b[i].pose.quaternion().coeffs())
-        << what << " pose " << i;
-  }
 }
 
 TEST(BagPipeline, ABagAndTheSameFramesAsAFurrowLogGiveIdenticalTrajectories) {
@@ -101,8 +92,8 @@ TEST(BagPipeline, ABagAndTheSameFramesAsAFurrowLogGiveIdenticalTrajectories) {
   EXPECT_GT(b.accepted, 0u);  // the loops are part of what is compared
   EXPECT_EQ(b.accepted, l.accepted);
   EXPECT_EQ(b.keyframes, l.keyframes);
-  ExpectIdentical(b.odometry, l.odometry, "odometry");
-  ExpectIdentical(b.loops, l.loops, "with loops");
+  furrow::testing::ExpectIdenticalTrajectories(b.odometry, l.odometry, "odometry");
+  furrow::testing::ExpectIdenticalTrajectories(b.loops, l.loops, "with loops");
   // Ground truth: the same poses (the TUM text and the PoseStamped doubles may differ in the
   // last bit once the quaternions are normalised).
   ASSERT_EQ(b.ground_truth.size(), l.ground_truth.size());

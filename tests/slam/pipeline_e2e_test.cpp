@@ -14,6 +14,7 @@
 #include "furrow/slam/ledger.hpp"
 #include "furrow/slam/pipeline.hpp"
 #include "furrow/vocab/io.hpp"
+#include "support/trajectories.hpp"
 
 namespace furrow::slam {
 namespace {
@@ -54,16 +55,6 @@ void FeedAll(const sim::Simulator& simulator, const std::vector<Pipeline*>& pipe
   }
   for (Pipeline* p : pipelines)
     p->Finish();
-}
-
-void ExpectIdentical(const Trajectory& a, const Trajectory& b, const char* what) {
-  ASSERT_EQ(a.size(), b.size()) << what;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_EQ(a[i].t_s, b[i].t_s) << what << " pose " << i;
-    ASSERT_EQ(a[i].pose.translation(), b[i].pose.translation()) << what << " pose " << i;
-    ASSERT_EQ(a[i].pose.quaternion().coeffs(), b[i].pose.quaternion().coeffs())
-        << what << " pose " << i;
-  }
 }
 
 /// Mean NEES of the odometry edges of the pipeline's graph against the ground truth (6 expected).
@@ -172,11 +163,14 @@ TEST(PipelineSim, BlackGapSplitsSegmentsALoopJoinsThemRunsAreDeterministicLoopsO
 
   // Loops off: the loop-corrected trajectory is the odometry, bit for bit, and the frontend is
   // not affected by the loop module.
-  ExpectIdentical(odometry.Trajectory(), odometry.OdometryTrajectory(), "no-loops trajectory");
-  ExpectIdentical(odometry.OdometryTrajectory(), a.OdometryTrajectory(), "odometry");
+  furrow::testing::ExpectIdenticalTrajectories(odometry.Trajectory(), odometry.OdometryTrajectory(),
+                                               "no-loops trajectory");
+  furrow::testing::ExpectIdenticalTrajectories(odometry.OdometryTrajectory(),
+                                               a.OdometryTrajectory(), "odometry");
 
   // Deterministic: the same frames give the same everything.
-  ExpectIdentical(a.Trajectory(), b.Trajectory(), "loop-corrected trajectory");
+  furrow::testing::ExpectIdenticalTrajectories(a.Trajectory(), b.Trajectory(),
+                                               "loop-corrected trajectory");
   ASSERT_EQ(a.loops().size(), b.loops().size());
   for (std::size_t i = 0; i < a.loops().size(); ++i) {
     EXPECT_EQ(a.loops()[i].decision, b.loops()[i].decision) << i;
