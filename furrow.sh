@@ -8,7 +8,7 @@
 #                      tests under ASan + UBSan (Debug, benchmarks not built)
 #   ./furrow.sh build  install what is missing and build Release only
 # Every build here is a unity build (-DFURROW_UNITY=ON: libraries and tests, 8 sources a batch),
-# about a quarter less time from scratch.
+# about a fifth less time from scratch (267 s instead of about 330 s for Release on 2 cores).
 # Installing is idempotent: packages already present are not touched, and nothing is printed.
 set -euo pipefail
 cd "$(dirname "$0")"

@@ -51,7 +51,7 @@ endfunction()
 # furrow_library(<name> SOURCES ... PUBLIC_DEPS ... PRIVATE_DEPS ...): one CMake library per module,
 # headers in <module>/include/furrow/<module>/.
 # -DFURROW_UNITY=ON compiles each library and test executable as a few unity sources (8 files
-# each): `./furrow.sh` builds that way, about a quarter less time from scratch. Sources must
+# each): `./furrow.sh` builds that way, about a fifth less time from scratch. Sources must
 # therefore not define the same name twice in their anonymous namespaces within one target.
 option(FURROW_UNITY "Unity build of the libraries and tests (8 sources per batch)" OFF)
 function(furrow_library name)
