@@ -10,6 +10,7 @@ furrow_library(furrow_datasets
     src/ground_truth.cpp
     src/furrow_log.cpp
     src/kitti.cpp
+    src/kitti_raw.cpp
     src/euroc.cpp
     src/open_dataset.cpp
     src/trajectory_io.cpp

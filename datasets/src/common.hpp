@@ -69,8 +69,11 @@ StereoSetup RectifyRig(const config::RawStereoRig& rig, double alpha, const std:
 /// 1e-6, det +1), P not [fx 0 cx tx; 0 fy cy ty; 0 0 1 0], P_left(0,3) or (1,3) != 0, baseline <= 0
 /// or vertical (P_right(1,3) != 0), the two P not sharing fx, fy, cy (within 1e-6 relative),
 /// unsupported distortion model or count; the result must pass RequireValidCamera.
+/// `rectified_size` is the size of the rectified images (KITTI raw's S_rect); empty: the raw
+/// size.
 StereoSetup RectifyFromRos(const config::RosStereoCalibration& calib, const std::string& file,
-                           const std::string& left_where, const std::string& right_where);
+                           const std::string& left_where, const std::string& right_where,
+                           cv::Size rectified_size = {});
 /// Reads a camera file of any model (DatasetOptions::calibration): rectified_stereo, raw_stereo
 /// (RectifyRig) or ros_stereo (RectifyFromRos, where "left camera" / "right camera").
 StereoSetup LoadCameraFile(const std::string& path, double alpha);

@@ -15,6 +15,8 @@ std::vector<Field<DatasetConfig>> DatasetFields() {
                   "ground truth: largest gap to interpolate a pose at a frame stamp"),
       NumberField("bag_gt_max_dt_s", &C::bag_gt_max_dt_s, "s", Range::AtLeast(0.0),
                   "bags: the same for ground truth from a topic (GNSS gives 1-10 Hz)"),
+      NumberField("oxts_max_dt_s", &C::oxts_max_dt_s, "s", Range::AtLeast(0.0),
+                  "KITTI raw: the same for ground truth from OXTS (10 Hz synced, 100 Hz raw)"),
       NumberField("gnss_min_status", &C::gnss_min_status, "-", Range::Closed(-1.0, 2.0),
                   "bags: NavSatFix fixes with a lower status are left out (-1 no fix, 0 fix, 1 "
                   "SBAS, 2 GBAS)"),

@@ -21,12 +21,13 @@ std::unique_ptr<Dataset> OpenDataset(const std::string& path, const DatasetOptio
   const fs::path root(path);
   if (fs::is_directory(root / "mav0", ec)) return OpenEuroc(path, options);
   if (fs::is_directory(root / "image_0", ec)) return OpenKitti(path, options);
+  if (fs::is_directory(root / "image_00", ec)) return OpenKittiRaw(path, options);
   if (fs::is_directory(root / "left", ec) && fs::exists(root / "times.txt", ec)) {
     return OpenFurrowLog(path, options);
   }
   throw InputError(path, "",
                    "not a dataset folder: looked for mav0/ (EuRoC ASL), image_0/ (KITTI "
-                   "odometry) and left/ with times.txt (furrow log)");
+                   "odometry), image_00/ (KITTI raw) and left/ with times.txt (furrow log)");
 }
 
 }  // namespace furrow::datasets

@@ -222,26 +222,31 @@ StereoSetup RectifyRig(const config::RawStereoRig& rig, double alpha, const std:
 }
 
 StereoSetup RectifyFromRos(const config::RosStereoCalibration& calib, const std::string& file,
-                           const std::string& left_where, const std::string& right_where) {
+                           const std::string& left_where, const std::string& right_where,
+                           cv::Size rectified_size) {
   const cv::Size size(calib.left.width, calib.left.height);
   if (calib.right.width != size.width || calib.right.height != size.height) {
     throw InputError(file, right_where,
                      "image size " + SizeText(cv::Size(calib.right.width, calib.right.height)) +
                          " differs from the left camera's " + SizeText(size));
   }
+  if (rectified_size.empty()) rectified_size = size;
   const RosCamera left = CheckRosCamera(calib.left, file, left_where);
   const RosCamera right = CheckRosCamera(calib.right, file, right_where);
   StereoSetup setup;
-  setup.camera = RosRectifiedCamera(left, right, size, file, left_where, right_where);
+  setup.camera = RosRectifiedCamera(left, right, rectified_size, file, left_where, right_where);
   // The right image is rectified with the left camera's cx, which StereoCamera shares.
   Eigen::Matrix3d P_right = right.P.leftCols<3>();
   P_right(0, 2) = setup.camera.cx;
-  if (left.rectified && right.rectified && P_right == right.K) return setup;
+  if (left.rectified && right.rectified && P_right == right.K && rectified_size == size) {
+    return setup;
+  }
   Rectification rect;
   rect.raw_size = size;
   rect.T_c0_crect = Pose(left.R.transpose(), Eigen::Vector3d::Zero());
-  RosMaps(left, calib.left.D, left.P.leftCols<3>(), size, &rect.left_map1, &rect.left_map2);
-  RosMaps(right, calib.right.D, P_right, size, &rect.right_map1, &rect.right_map2);
+  RosMaps(left, calib.left.D, left.P.leftCols<3>(), rectified_size, &rect.left_map1,
+          &rect.left_map2);
+  RosMaps(right, calib.right.D, P_right, rectified_size, &rect.right_map1, &rect.right_map2);
   setup.rectification = std::move(rect);
   return setup;
 }

@@ -4,6 +4,7 @@ furrow_test(furrow_datasets_tests
     trajectory_io_test.cpp
     furrow_log_test.cpp
     kitti_test.cpp
+    kitti_raw_test.cpp
     euroc_test.cpp
     euroc_real_test.cpp
   DEPS furrow_datasets furrow_calibration opencv_imgcodecs opencv_features2d)

@@ -184,7 +184,7 @@ void WriteOutputs(const std::string& dir, const slam::Pipeline& pipeline,
                             datasets::TrajectoryFormat::kTum);
   datasets::WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(),
                             datasets::TrajectoryFormat::kTum);
-  if (info.kind == "kitti") {
+  if (info.kind == "kitti" || info.kind == "kitti-raw") {
     datasets::WriteTrajectory(out / "trajectory_odometry.kitti",
                               EveryFrame(pipeline, pipeline.OdometryTrajectory()),
                               datasets::TrajectoryFormat::kKitti);

@@ -18,6 +18,8 @@ struct DatasetConfig {
       0.02;  ///< ground truth: largest gap to interpolate a pose at a frame stamp, seconds
   /// Bags: the same for ground truth from a topic (GNSS gives 1-10 Hz), seconds.
   double bag_gt_max_dt_s = 0.25;
+  /// KITTI raw: the same for ground truth from the OXTS records (10 Hz synced, 100 Hz raw), s.
+  double oxts_max_dt_s = 0.15;
   /// Bags: NavSatFix fixes with a lower status are left out (-1 no fix, 0 fix, 1 SBAS, 2 GBAS).
   int gnss_min_status = 0;
 };

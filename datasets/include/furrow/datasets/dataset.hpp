@@ -1,6 +1,7 @@
 // Dataset readers: each gives rectified 8-bit gray stereo frames with t_s, the StereoCamera and
 // the ground truth (T_w_c of the rectified left camera) when present. Supported: furrow log
-// (sim/ output), KITTI odometry sequence folders, EuRoC ASL folders (rectified with OpenCV:
+// (sim/ output), KITTI odometry sequence folders, KITTI raw drive folders (rectified with their
+// calib_cam_to_cam.txt; OXTS ground truth), EuRoC ASL folders (rectified with OpenCV:
 // stereoRectify with zero disparity, then remap; color images are turned gray), ROS1 bags
 // (rectified with their CameraInfo or a calibration file).
 // Every inconsistency is an InputError naming the file and the problem, raised at Open time
@@ -69,7 +70,7 @@ struct DatasetOptions {
 
 class Dataset : public FrameSource {
  public:
-  /// "furrow-log", "kitti", "euroc" or "rosbag".
+  /// "furrow-log", "kitti", "kitti-raw", "euroc" or "rosbag".
   virtual std::string Kind() const = 0;
   /// The folder it was opened from.
   virtual const std::string& Path() const = 0;
@@ -96,6 +97,11 @@ class Dataset : public FrameSource {
 std::unique_ptr<Dataset> OpenDataset(const std::string& path, const DatasetOptions& options = {});
 std::unique_ptr<Dataset> OpenFurrowLog(const std::string& path, const DatasetOptions& options = {});
 std::unique_ptr<Dataset> OpenKitti(const std::string& path, const DatasetOptions& options = {});
+/// A KITTI raw drive folder (image_00/, image_01/, calib_cam_to_cam.txt here or in the parent,
+/// optionally oxts/): see datasets/src/kitti_raw.cpp for the layout, the stamps (seconds since the
+/// first image_00 stamp) and the OXTS ground truth. A --gt file is taken as poses of the rectified
+/// left camera, as KITTI's own are.
+std::unique_ptr<Dataset> OpenKittiRaw(const std::string& path, const DatasetOptions& options = {});
 std::unique_ptr<Dataset> OpenEuroc(const std::string& path, const DatasetOptions& options = {});
 /// A ROS1 bag: one streaming pass at open (stamps, calibration, ground truth), then Frame(i)
 /// streams the images in order (call it with increasing i from one thread: going back restarts
