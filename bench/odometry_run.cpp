@@ -12,7 +12,7 @@
 // realistic by default); --sensor KEY=VALUE (a simulator camera key, as furrow
 // simulate --sensor; realistic camera by default); --residual DY,ROLL_DEG,SCALE (resample every
 // right image with that rectification residual first: a miscalibrated rig); --no-correct (measure
-// the residual but do not correct it).
+// the residual but do not correct it); --correct-columns (frontend.rectification.correct_columns).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -124,13 +124,16 @@ struct Options {
   std::uint64_t seed = 1;
   std::optional<furrow::frontend::RectificationResidual> residual;
   bool correct = true;
+  bool correct_columns = false;
   furrow::sim::SensorPreset camera = furrow::sim::SensorPreset::kRealistic;
   std::vector<std::pair<std::string, double>> sensor;  ///< simulator camera keys overridden
 };
 
-/// The right image a rig with rectification residual `r` would have taken.
+/// The right image a rig with rectification residual `r` would have taken, its focal mismatch
+/// `r.scale` on both axes, as a lens's is (the monitor measures its vertical part).
 cv::Mat Miscalibrate(const cv::Mat& right, const furrow::StereoCamera& camera,
-                     const furrow::frontend::RectificationResidual& r) {
+                     furrow::frontend::RectificationResidual r) {
+  r.scale_columns = r.scale;
   const cv::Point2d o = r.Apply(camera, {0, 0}), ex = r.Apply(camera, {1, 0}) - o,
                     ey = r.Apply(camera, {0, 1}) - o;
   const cv::Matx23d forward(ex.x, ey.x, o.x, ex.y, ey.y, o.y);
@@ -143,6 +146,7 @@ int Run(const std::string& spec, const std::string& out, const Options& options)
   const Source source(spec, options.seed, options.camera, options.sensor);
   furrow::frontend::FrontendConfig config;
   config.rectification.correct = options.correct;
+  config.rectification.correct_columns = options.correct_columns;
   furrow::frontend::Odometry odometry(source.Camera(), config);
   furrow::StageTimer timer;
   furrow::Trajectory estimate;
@@ -195,7 +199,7 @@ int main(int argc, char** argv) {
   const char* usage =
       "usage: furrow_odometry_run LOG|sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] "
       "[--seed N] [--camera realistic|ideal] [--sensor KEY=VALUE]... [--residual "
-      "DY,ROLL_DEG,SCALE] [--no-correct]\n";
+      "DY,ROLL_DEG,SCALE] [--no-correct] [--correct-columns]\n";
   if (argc < 3) {
     std::fprintf(stderr, "%s", usage);
     return 2;
@@ -228,6 +232,8 @@ int main(int argc, char** argv) {
         options.sensor.emplace_back(kv.substr(0, eq), std::stod(kv.substr(eq + 1)));
       } else if (arg == "--no-correct") {
         options.correct = false;
+      } else if (arg == "--correct-columns") {
+        options.correct_columns = true;
       } else {
         std::fprintf(stderr, "%s", usage);
         return 2;

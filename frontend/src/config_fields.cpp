@@ -132,6 +132,8 @@ std::vector<Field<RectificationConfig>> RectificationFields() {
                 "measure the right image's rectification residual on keyframes"),
       FlagField("correct", &C::correct,
                 "resample the right images by the estimate once it is significant"),
+      FlagField("correct_columns", &C::correct_columns,
+                "also scale the columns by the focal mismatch (taken as isotropic)"),
       NumberField("window_keyframes", &C::window_keyframes, "-", Range::Closed(1.0, 10000.0),
                   "keyframes whose measurements the fit uses (the newest)"),
       NumberField("max_points", &C::max_points, "-", Range::Closed(1.0, 100000.0),

@@ -15,13 +15,14 @@
 namespace furrow::frontend {
 namespace {
 
-/// The 2x3 map from ideal right pixels to actual ones (p_actual = A p_ideal + t).
+/// The 2x3 map from ideal right pixels to actual ones (p_actual = A p_ideal + t, the model of
+/// rectification.hpp).
 cv::Matx23d ForwardMap(const StereoCamera& camera, const RectificationResidual& r) {
-  const double a = (1.0 + r.scale) * std::cos(r.roll_rad);
-  const double b = (1.0 + r.scale) * std::sin(r.roll_rad);
-  const double tx = camera.cx - (a * camera.cx - b * camera.cy);
-  const double ty = camera.cy - (b * camera.cx + a * camera.cy) + r.dy_px;
-  return {a, -b, tx, b, a, ty};
+  const double c = std::cos(r.roll_rad), s = std::sin(r.roll_rad);
+  const double kx = 1.0 + r.scale_columns, ky = 1.0 + r.scale;
+  const double tx = camera.cx - kx * (c * camera.cx - s * camera.cy);
+  const double ty = camera.cy - ky * (s * camera.cx + c * camera.cy) + r.dy_px;
+  return {kx * c, -kx * s, tx, ky * s, ky * c, ty};
 }
 
 double Median(std::vector<double> v) {
@@ -106,6 +107,7 @@ void RectificationMonitor::AddKeyframe(const cv::Mat& left, const cv::Mat& right
   while (static_cast<int>(window_.size()) > config_.window_keyframes)
     window_.pop_front();
   Fit();
+  health_.estimate.scale_columns = config_.correct_columns ? health_.estimate.scale : 0.0;
   const RectificationResidual& e = health_.estimate;
   const RectificationResidual& s = health_.stddev;
   const double k = config_.significance;

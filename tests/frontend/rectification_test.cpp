@@ -108,8 +108,10 @@ TEST(RectificationResidual, DisplacementOfEachParameter) {
   const double corner = std::hypot(camera.cx, camera.cy);
   EXPECT_NEAR(r.MaxDisplacementPx(camera), corner * 1e-3, 0.01);
   r = {};
-  r.scale = 1e-3;
+  r.scale = 1e-3;  // stretches rows only: a horizontal mismatch is not observable
   EXPECT_NEAR(r.Apply(camera, c + cv::Point2d(0, 100)).y - c.y, 100.1, 1e-9);
+  EXPECT_NEAR(r.Apply(camera, c + cv::Point2d(200, 0)).x - c.x, 200.0, 1e-9);
+  EXPECT_NEAR(r.Apply(camera, c + cv::Point2d(200, 0)).y - c.y, 0.0, 1e-9);
 }
 
 TEST(RectificationMonitor, EstimatesAndCorrectsAResidual) {

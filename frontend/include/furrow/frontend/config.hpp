@@ -86,8 +86,12 @@ std::vector<Field<KeyframeConfig>> KeyframeFields();
 /// Calibration health (rectification.hpp): the right image's rectification residual, measured
 /// on keyframes and corrected online.
 struct RectificationConfig {
-  bool estimate = true;        ///< measure the residual from the keyframes' stereo matches
-  bool correct = true;         ///< resample the right images by the estimate once significant
+  bool estimate = true;  ///< measure the residual from the keyframes' stereo matches
+  bool correct = true;   ///< resample the right images by the estimate once significant
+  /// Also scale the right image's columns by the (vertically) estimated focal mismatch, as if
+  /// it were isotropic. Off by default: vertical disparities cannot tell a horizontal mismatch,
+  /// and on the KITTI raw drive scaling the columns doubled the drift (rectification.hpp).
+  bool correct_columns = false;
   int window_keyframes = 40;   ///< keyframes whose measurements the fit uses (the newest)
   int max_points = 150;        ///< vertical disparities measured per keyframe at most
   int min_points = 400;        ///< no estimate before the window holds this many

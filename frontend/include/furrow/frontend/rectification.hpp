@@ -1,11 +1,16 @@
 // Calibration health of a rectified stereo pair, measured and corrected online (issue 17).
 //
 // A rig's rectification is never exact, and it drifts with vibration and temperature: the right
-// image keeps a residual that, to first order, is a similarity about the principal point c,
-//   p_actual = c + (1 + scale) Rot(roll) (p_ideal - c) + (0, dy_px),
-// i.e. a vertical offset, a roll about the optical axis and a focal mismatch. Sub-pixel residuals
-// bias the disparities (a vertical offset moves the match along every slanted edge, a roll adds
-// -roll (v - cy) to the disparity, a focal mismatch scale (u - cx)), and the odometry inherits it.
+// image keeps a residual that, to first order, is a vertical offset, a roll about the principal
+// point c and a focal mismatch,
+//   p_actual = c + diag(1 + scale_columns, 1 + scale) Rot(roll) (p_ideal - c) + (0, dy_px).
+// Sub-pixel residuals bias the disparities (a vertical offset moves the match along every slanted
+// edge, a roll adds -roll (v - cy) to the disparity), and the odometry inherits it. A horizontal
+// focal mismatch leaves no trace in vertical disparities (it looks like a depth error), so it is
+// not estimated, and by default not corrected: applying the vertical scale to the columns too,
+// as if the mismatch were isotropic (config correct_columns), took the KITTI raw drive's
+// odometry from 0.75 % to 1.37 % drift, while a simulated rig with a truly isotropic mismatch of
+// 8e-4 needs it (1.2 % without, 0.1 % with).
 //
 // Measurement: on keyframes, stereo matches are aligned from left to right with a 2D translation
 // (Lucas-Kanade, corner-like patches only: the along-edge position of an edge is undetermined),
@@ -18,7 +23,7 @@
 //
 // Correction: once the estimate is significant (displacement above apply_px somewhere in the
 // image, and several standard errors from zero), every right image is resampled through the
-// estimated similarity before feature extraction, so that matching, disparities and the loop
+// estimated map before feature extraction, so that matching, disparities and the loop
 // detector's features all see a rectified pair; the measurement then sees only what is left,
 // and the estimate converges to the residual itself (measured around zero, where sub-pixel
 // alignment has no bias). On a perfectly rectified pair the estimate stays below the threshold
@@ -40,7 +45,10 @@ namespace furrow::frontend {
 struct RectificationResidual {
   double dy_px = 0.0;     ///< vertical offset of the right image, pixels (> 0: content lower)
   double roll_rad = 0.0;  ///< rotation of the right image about the principal point, radians
-  double scale = 0.0;     ///< relative focal mismatch of the right camera (right / left - 1)
+  double scale = 0.0;     ///< vertical focal mismatch of the right camera (fy right / left - 1)
+  /// Horizontal focal mismatch (fx right / left - 1): not observable; the monitor sets it to
+  /// `scale` when configured to correct columns, else 0.
+  double scale_columns = 0.0;
 
   /// Largest displacement the residual causes within an image of the camera's size, pixels.
   double MaxDisplacementPx(const StereoCamera& camera) const;
