@@ -12,7 +12,8 @@
 // realistic by default); --sensor KEY=VALUE (a simulator camera key, as furrow
 // simulate --sensor; realistic camera by default); --residual DY,ROLL_DEG,SCALE (resample every
 // right image with that rectification residual first: a miscalibrated rig); --no-correct (measure
-// the residual but do not correct it); --correct-columns (frontend.rectification.correct_columns).
+// the residual but do not correct it); --correct-columns (frontend.rectification.correct_columns);
+// --reference-m M (frontend.keyframe.reference_max_translation_m).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -125,6 +126,7 @@ struct Options {
   std::optional<furrow::frontend::RectificationResidual> residual;
   bool correct = true;
   bool correct_columns = false;
+  double reference_m = furrow::frontend::KeyframeConfig{}.reference_max_translation_m;
   furrow::sim::SensorPreset camera = furrow::sim::SensorPreset::kRealistic;
   std::vector<std::pair<std::string, double>> sensor;  ///< simulator camera keys overridden
 };
@@ -147,6 +149,7 @@ int Run(const std::string& spec, const std::string& out, const Options& options)
   furrow::frontend::FrontendConfig config;
   config.rectification.correct = options.correct;
   config.rectification.correct_columns = options.correct_columns;
+  config.keyframe.reference_max_translation_m = options.reference_m;
   furrow::frontend::Odometry odometry(source.Camera(), config);
   furrow::StageTimer timer;
   furrow::Trajectory estimate;
@@ -199,7 +202,7 @@ int main(int argc, char** argv) {
   const char* usage =
       "usage: furrow_odometry_run LOG|sim:SCENARIO[:SCALE[:SECONDS]] OUT.txt [--frames N] "
       "[--seed N] [--camera realistic|ideal] [--sensor KEY=VALUE]... [--residual "
-      "DY,ROLL_DEG,SCALE] [--no-correct] [--correct-columns]\n";
+      "DY,ROLL_DEG,SCALE] [--no-correct] [--correct-columns] [--reference-m M]\n";
   if (argc < 3) {
     std::fprintf(stderr, "%s", usage);
     return 2;
@@ -234,6 +237,8 @@ int main(int argc, char** argv) {
         options.correct = false;
       } else if (arg == "--correct-columns") {
         options.correct_columns = true;
+      } else if (arg == "--reference-m" && has_value) {
+        options.reference_m = std::stod(argv[++i]);
       } else {
         std::fprintf(stderr, "%s", usage);
         return 2;

@@ -121,7 +121,12 @@ std::vector<Field<KeyframeConfig>> KeyframeFields() {
       NumberField("max_rotation_deg", &C::max_rotation_deg, "deg", Range::Positive(),
                   "new keyframe after this rotation from the last one"),
       NumberField("min_tracked_fraction", &C::min_tracked_fraction, "-", Range::Closed(0.0, 1.0),
-                  "new keyframe when inliers fall below this fraction of the keyframe's points"),
+                  "new reference keyframe when inliers fall below this fraction of its points"),
+      NumberField("reference_max_translation_m", &C::reference_max_translation_m, "m",
+                  Range::Positive(),
+                  "new reference keyframe (tracked against) after this translation from it"),
+      NumberField("reference_min_inliers", &C::reference_min_inliers, "-", Range::AtLeast(0.0),
+                  "a keyframe tracked with fewer inliers becomes the new reference"),
   };
 }
 

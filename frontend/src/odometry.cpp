@@ -1,5 +1,7 @@
 #include "furrow/frontend/odometry.hpp"
 
+#include <algorithm>
+
 #include "furrow/core/errors.hpp"
 #include "furrow/core/stopwatch.hpp"
 #include "furrow/frontend/features.hpp"
@@ -57,6 +59,7 @@ TrackResult Odometry::Track(const StereoFrame& frame) {
   TrackResult result;
   if (!UsableImage(frame.left) || !UsableImage(frame.right)) {
     keyframe_.reset();
+    newest_.reset();
     result.reason = "empty or non 8-bit gray image";
   } else {
     StereoFrame rectified = frame;  // shares the images; the right one resampled if corrected
@@ -97,10 +100,22 @@ TrackResult Odometry::StartSegment(const StereoFrame& frame, StereoFeatures feat
 
 TrackResult Odometry::TrackFrame(const StereoFrame& frame, StereoFeatures features,
                                  TrackResult result) {
+  const auto track = [&] {
+    return internal::TrackAgainstKeyframe(
+        {keyframe_->features, keyframe_left_, keyframe_right_}, {features, frame.left, frame.right},
+        keyframe_->T_w_c.Inverse() * Predict(frame.t_s), camera_, config_);
+  };
+  internal::TrackAttempt attempt = track();
+  if (!attempt.ok && newest_ && newest_->keyframe.id == last_keyframe_.id) {
+    // The reference no longer tracks this frame: the newest keyframe, nearer, may.
+    keyframe_ = std::move(newest_->keyframe);
+    keyframe_left_ = newest_->left;
+    keyframe_right_ = newest_->right;
+    last_keyframe_ = {keyframe_->id, Pose()};
+    newest_.reset();
+    attempt = track();
+  }
   const Pose T_w_kf = keyframe_->T_w_c;
-  const internal::TrackAttempt attempt = internal::TrackAgainstKeyframe(
-      {keyframe_->features, keyframe_left_, keyframe_right_}, {features, frame.left, frame.right},
-      T_w_kf.Inverse() * Predict(frame.t_s), camera_, config_);
   result.counts.tracked = attempt.tracked;
   result.counts.inliers = attempt.inliers;
   result.reprojection_rms_px = attempt.rms_px;
@@ -114,6 +129,7 @@ TrackResult Odometry::TrackFrame(const StereoFrame& frame, StereoFeatures featur
   }
   if (!lost_reason.empty()) {
     keyframe_.reset();
+    newest_.reset();
     velocity_.setZero();
     result.status = TrackStatus::kLost;
     result.reason = "tracking lost: " + lost_reason;
@@ -125,30 +141,64 @@ TrackResult Odometry::TrackFrame(const StereoFrame& frame, StereoFeatures featur
   result.segment = segment_;
   result.status = TrackStatus::kOk;
 
-  const KeyframeDecision decision =
+  // A new reference when this one tracks badly or is far; a new keyframe at least as often.
+  // With a reference reach of no more than the keyframe spacing, every keyframe is a reference.
+  const KeyframeConfig& policy = config_.keyframe;
+  KeyframeConfig reference_policy = policy;
+  reference_policy.max_translation_m =
+      std::max(policy.reference_max_translation_m, policy.max_translation_m);
+  const KeyframeDecision new_reference =
       DecideKeyframe(attempt.T_kf_c, attempt.inliers, static_cast<int>(keyframe_->features.size()),
-                     config_.keyframe);
+                     reference_policy);
+  const Pose T_kf_c = last_keyframe_.T_ref_kf.Inverse() * attempt.T_kf_c;
+  KeyframeConfig keyframe_policy = config_.keyframe;
+  keyframe_policy.min_tracked_fraction = 0.0;
+  const KeyframeDecision decision =
+      new_reference.create ? new_reference : DecideKeyframe(T_kf_c, 0, 0, keyframe_policy);
   if (!decision.create) return result;
-  const std::int64_t prev_id = keyframe_->id;
-  Keyframe keyframe = NewKeyframe(frame, std::move(features), T_w_c);
-  result.edge = OdometryEdge{prev_id, keyframe.id, attempt.T_kf_c, attempt.information};
+  // A keyframe that tracked with few inliers is a better reference than the old one.
+  const bool reference =
+      new_reference.create || attempt.inliers < config_.keyframe.reference_min_inliers;
+  const std::int64_t id = next_keyframe_id_;
+  result.edge = EdgeTo(id, attempt.T_kf_c, attempt.information);
+  const Pose T_ref_c = attempt.T_kf_c;
+  Keyframe keyframe = NewKeyframe(frame, std::move(features), T_w_c, reference);
+  if (!reference) last_keyframe_ = {id, T_ref_c};
   result.status = TrackStatus::kNewKeyframe;
   result.reason = decision.reason;
   result.keyframe = std::move(keyframe);
   return result;
 }
 
-Keyframe Odometry::NewKeyframe(const StereoFrame& frame, StereoFeatures features,
-                               const Pose& T_w_c) {
+OdometryEdge Odometry::EdgeTo(std::int64_t id, const Pose& T_ref_c,
+                              const Matrix6d& information) const {
+  const Pose T_prev_c = last_keyframe_.T_ref_kf.Inverse() * T_ref_c;
+  if (last_keyframe_.id == keyframe_->id) return {last_keyframe_.id, id, T_prev_c, information};
+  // The tangent's translation is in the previous keyframe's frame (keyframe.hpp), the rotation
+  // a right perturbation of the current pose, the same for both.
+  Matrix6d J = Matrix6d::Identity();
+  J.topLeftCorner<3, 3>() = last_keyframe_.T_ref_kf.rotation().transpose();
+  return {last_keyframe_.id, id, T_prev_c, J * information * J.transpose()};
+}
+
+Keyframe Odometry::NewKeyframe(const StereoFrame& frame, StereoFeatures features, const Pose& T_w_c,
+                               bool reference) {
   if (config_.tracking.subpixel_alignment) {
     internal::RefineDisparities(frame.left, frame.right, camera_, config_.tracking, &features);
   }
   rectification_.AddKeyframe(frame.left, frame.right, features, static_cast<long>(frame.index));
-  keyframe_ =
-      Keyframe{next_keyframe_id_++, frame.index, frame.t_s, T_w_c, segment_, std::move(features)};
+  Keyframe keyframe{next_keyframe_id_++, frame.index, frame.t_s, T_w_c, segment_,
+                    std::move(features)};
+  if (!reference) {
+    newest_ = Newest{keyframe, frame.left.clone(), frame.right.clone()};
+    return keyframe;
+  }
+  newest_.reset();
+  keyframe_ = keyframe;
   keyframe_left_ = frame.left.clone();
   keyframe_right_ = frame.right.clone();
-  return *keyframe_;
+  last_keyframe_ = {keyframe.id, Pose()};
+  return keyframe;
 }
 
 Pose Odometry::Predict(double t_s) const {

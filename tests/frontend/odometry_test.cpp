@@ -110,6 +110,69 @@ TEST(Odometry, MakesAKeyframeWithAnEdgeAfterHalfAMetre) {
   EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0);
 }
 
+TEST(Odometry, KeyframesTrackedAgainstOneReferenceChainTheirEdges) {
+  // Keyframes every 0.1 m (2 frames), the reference kept for 0.3 m: keyframes 1 and 2 are
+  // tracked against keyframe 0, keyframe 3 (0.3 m) against it too and then made the reference.
+  // Each edge is the pose of its keyframe in the previous one, so the edges chain to the
+  // keyframes' poses.
+  const cv::Mat texture = Texture();
+  FrontendConfig config;
+  config.keyframe.max_translation_m = 0.09;
+  config.keyframe.reference_max_translation_m = 0.29;
+  config.keyframe.reference_min_inliers = 0;
+  Odometry odometry(PlaneCamera(), config);
+  std::vector<TrackResult> keyframes;
+  for (std::size_t k = 0; k < 13; ++k) {
+    TrackResult r = odometry.Track(PlaneFrame(texture, k));
+    ASSERT_TRUE(r.T_w_c.has_value()) << k << ": " << r.reason;
+    if (r.keyframe) keyframes.push_back(std::move(r));
+  }
+  ASSERT_EQ(keyframes.size(), 7u);  // frames 0, 2, 4, ..., 12
+  for (std::size_t i = 1; i < keyframes.size(); ++i) {
+    const TrackResult& r = keyframes[i];
+    ASSERT_TRUE(r.edge.has_value()) << i;
+    EXPECT_EQ(r.edge->prev_id, keyframes[i - 1].keyframe->id);
+    EXPECT_EQ(r.edge->cur_id, r.keyframe->id);
+    EXPECT_EQ(r.keyframe->frame_index, 2 * i);
+    const Pose chained = keyframes[i - 1].keyframe->T_w_c.Inverse() * r.keyframe->T_w_c;
+    EXPECT_LT((chained.translation() - r.edge->T_prev_cur.translation()).norm(), 1e-9) << i;
+    EXPECT_NEAR(r.edge->T_prev_cur.translation().x(), TrueX(2), 3e-3) << i;
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> eig(r.edge->information);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 0.0) << i;
+  }
+  // An edge is as uncertain as its keyframe's pose in the reference: keyframe 2, farther from
+  // it, has less information than keyframe 1.
+  const double first = keyframes[1].edge->information(0, 0);
+  const double second = keyframes[2].edge->information(0, 0);
+  EXPECT_LT(second, first);
+  // Keyframe 3 became the reference (the reference's 0.29 m fired), so keyframe 4's edge is
+  // again 0.1 m from its reference, as certain as keyframe 1's.
+  EXPECT_NE(keyframes[3].reason.find("> 0.29 m"), std::string::npos) << keyframes[3].reason;
+  EXPECT_NE(keyframes[2].reason.find("> 0.09 m"), std::string::npos) << keyframes[2].reason;
+  EXPECT_NEAR(keyframes[4].edge->information(0, 0) / first, 1.0, 0.2);
+}
+
+TEST(Odometry, AReferenceThatNoLongerTracksGivesWayToTheNewestKeyframe) {
+  // The reference is never replaced by the policy (unlimited reach, no inlier rule), so its
+  // overlap with the frames shrinks by 4 px a frame until a frame cannot be tracked against it;
+  // that frame is tracked against the newest keyframe instead, which becomes the reference.
+  const cv::Mat texture = Texture();
+  FrontendConfig config;
+  config.keyframe.reference_max_translation_m = 1e6;
+  config.keyframe.min_tracked_fraction = 0.0;
+  config.keyframe.reference_min_inliers = 0;
+  Odometry odometry(PlaneCamera(), config);
+  int keyframes = 0;
+  for (std::size_t k = 0; k < 170; ++k) {
+    const TrackResult r = odometry.Track(PlaneFrame(texture, k));
+    ASSERT_TRUE(r.T_w_c.has_value()) << k << ": " << r.reason;
+    EXPECT_EQ(r.segment, 0) << k;
+    EXPECT_NEAR(r.T_w_c->translation().x(), TrueX(k), 0.01) << k;
+    keyframes += r.keyframe ? 1 : 0;
+  }
+  EXPECT_GT(keyframes, 15);  // every 0.5 m (10 frames)
+}
+
 TEST(Odometry, ReportsALossOnABlackFrameAndRestartsInANewSegment) {
   const cv::Mat texture = Texture();
   Odometry odometry(PlaneCamera());

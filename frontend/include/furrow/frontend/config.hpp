@@ -75,10 +75,21 @@ struct TrackingConfig {
 std::vector<Field<TrackingConfig>> TrackingFields();
 
 /// Keyframe selection (ALGORITHM.md section 7), on the pose relative to the last keyframe.
+/// Keyframes (the graph's nodes, the loop detector's places) and the tracking reference (the
+/// keyframe whose points frames are tracked against) may be chosen apart: a keyframe every
+/// max_translation_m / max_rotation_deg, the reference kept up to reference_max_translation_m
+/// for as long as it tracks well (and given up for the newest keyframe when a frame no longer
+/// tracks against it), so that the odometry composes fewer reference-to-reference poses, each
+/// of which adds its own error. By default every keyframe is the reference: apart (5 m), the
+/// KITTI raw drive's drift falls from 0.75 % / 0.61 deg/100 m to 0.62 % / 0.30, but the pose
+/// graph treats the edges from one reference as independent and the loop-corrected trajectory
+/// of the simulated field gets worse (README, "Keyframes and the tracking reference").
 struct KeyframeConfig {
   double max_translation_m = 0.5;     ///< new keyframe after this translation, metres
-  double max_rotation_deg = 10.0;     ///< new keyframe after this rotation, degrees
-  double min_tracked_fraction = 0.5;  ///< new keyframe when inliers < fraction * keyframe points
+  double max_rotation_deg = 10.0;     ///< new keyframe (and reference) after this rotation, deg
+  double min_tracked_fraction = 0.5;  ///< new reference when inliers < fraction * its points
+  double reference_max_translation_m = 0.5;  ///< new reference after this translation, metres
+  int reference_min_inliers = 100;           ///< a keyframe tracked with fewer is the new reference
 };
 /// Keys of section frontend.keyframe.
 std::vector<Field<KeyframeConfig>> KeyframeFields();
