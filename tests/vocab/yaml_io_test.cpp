@@ -93,6 +93,30 @@ TEST_F(YamlTest, WriterRoundTrip) {
   EXPECT_EQ(ReadVocabulary(Write("ok.yml", Yaml())).WordCount(), 2U);
 }
 
+TEST_F(YamlTest, ReadsDbow3DescriptorStrings) {
+  // DBoW3 writes the DBoW2 layout with "dbw3 TYPE COLS" before each descriptor's values.
+  std::string dbow3 = Yaml();
+  for (std::size_t at = dbow3.find("descriptor:\""); at != std::string::npos;
+       at = dbow3.find("descriptor:\"", at + 1)) {
+    dbow3.insert(at + 12, "dbw3 0 32 ");
+  }
+  ASSERT_NE(dbow3.find("dbw3 0 32 255 "), std::string::npos);
+  const Vocabulary a = ReadVocabulary(Write("dbow2.yml", Yaml()));
+  const Vocabulary b = ReadVocabulary(Write("dbow3.yml", dbow3));
+  EXPECT_EQ(FormatText(a), FormatText(b));
+
+  const auto with = [&](const std::string& head) {
+    std::string text = Yaml();
+    text.insert(text.find("descriptor:\"") + 12, head);
+    return ErrorOf(text);
+  };
+  EXPECT_NE(with("dbw3 5 32 ").find("OpenCV type 5: only binary"), std::string::npos)
+      << with("dbw3 5 32 ");
+  EXPECT_NE(with("dbw3 0 61 ").find("61 bytes: ORB descriptors have 32"), std::string::npos);
+  EXPECT_NE(with("dbw3 x ").find("needs its type and column count"), std::string::npos);
+  EXPECT_NE(with("dbw3 0 32 ").find("accepted"), std::string::npos);
+}
+
 TEST_F(YamlTest, RejectsMalformed) {
   EXPECT_NE(ErrorOf("%YAML:1.0\n---\nother: 1\n").find("key vocabulary: missing"),
             std::string::npos);

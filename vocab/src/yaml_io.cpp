@@ -1,12 +1,15 @@
 // DBoW2's YAML/XML vocabulary through cv::FileStorage (ALGORITHM.md 3.6): node `vocabulary`
 // with k, L, scoringType, weightingType, `nodes` {nodeId, parentId, weight, descriptor} (root
-// not listed, descriptor = 32 decimal bytes in a string) and `words` {wordId, nodeId}.
+// not listed, descriptor = 32 decimal bytes in a string) and `words` {wordId, nodeId}. DBoW3
+// writes the same file with each descriptor as "dbw3 TYPE COLS v1 ... vCOLS" (OpenCV type 0,
+// CV_8U, and 32 columns for ORB); both are read.
 #include <unistd.h>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <optional>
 
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
@@ -26,11 +29,40 @@ int Int(const cv::FileNode& n, const std::string& name, const std::string& key) 
   return static_cast<int>(n);
 }
 
+/// The next space-separated unsigned integer of [*p, end), or nullopt when there is none or it is
+/// not one; advances *p past it.
+std::optional<unsigned> NextInteger(const char** p, const char* end) {
+  while (*p != end && **p == ' ')
+    ++*p;
+  unsigned value = 0;
+  const auto [next, ec] = std::from_chars(*p, end, value);
+  if (ec != std::errc() || (next != end && *next != ' ')) return std::nullopt;
+  *p = next;
+  return value;
+}
+
 Descriptor ParseDescriptor(const std::string& text, const std::string& name,
                            const std::string& key) {
   std::uint8_t bytes[kDescriptorBytes];
   const char* p = text.data();
   const char* end = text.data() + text.size();
+  while (p != end && *p == ' ')
+    ++p;
+  if (end - p >= 5 && std::string(p, 5) == "dbw3 ") {  // DBoW3: "dbw3 TYPE COLS values"
+    p += 4;
+    const std::optional<unsigned> type = NextInteger(&p, end);
+    const std::optional<unsigned> cols = NextInteger(&p, end);
+    if (!type || !cols) FailAtKey(name, key, "a DBoW3 descriptor needs its type and column count");
+    if (*type != 0) {
+      FailAtKey(name, key,
+                "DBoW3 descriptor of OpenCV type " + std::to_string(*type) +
+                    ": only binary (type 0, CV_8U) ORB descriptors are supported");
+    }
+    if (*cols != static_cast<unsigned>(kDescriptorBytes)) {
+      FailAtKey(name, key,
+                "DBoW3 descriptor of " + std::to_string(*cols) + " bytes: ORB descriptors have 32");
+    }
+  }
   int count = 0;
   while (true) {
     while (p != end && *p == ' ')
