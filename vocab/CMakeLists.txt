@@ -12,6 +12,7 @@ furrow_library(furrow_vocab
     src/binary_io.cpp
     src/text_io.cpp
     src/yaml_io.cpp
+    src/dbow3_io.cpp
     src/io.cpp
     src/large_vector.cpp
     src/stats.cpp

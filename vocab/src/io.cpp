@@ -64,13 +64,15 @@ VocabFormat FormatFromPath(const std::string& path) {
     c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (EndsWith(lower, ".gz")) lower.resize(lower.size() - 3);
   if (EndsWith(lower, ".fvoc")) return VocabFormat::kBinary;
+  if (EndsWith(lower, ".dbow3")) return VocabFormat::kDbow3;
   if (EndsWith(lower, ".txt")) return VocabFormat::kText;
   if (EndsWith(lower, ".yml") || EndsWith(lower, ".yaml") || EndsWith(lower, ".xml")) {
     return VocabFormat::kYaml;
   }
   throw InputError(path, "",
                    "unknown vocabulary format: expected .fvoc (binary), .txt (ORB-SLAM "
-                   "text) or .yml/.yml.gz/.xml (DBoW2); say which with --from or --format");
+                   "text), .yml/.yml.gz/.xml (DBoW2, DBoW3) or .dbow3 (DBoW3 binary); say "
+                   "which with --from or --format");
 }
 
 Vocabulary ReadVocabulary(const std::string& path) {
@@ -85,6 +87,10 @@ Vocabulary ReadVocabulary(const std::string& path, VocabFormat format) {
     }
     case VocabFormat::kBinary:
       return ReadBinaryFile(path);
+    case VocabFormat::kDbow3: {
+      const LargeVector<char> bytes = ReadAll(path);
+      return ParseDbow3(std::string_view(bytes.data(), bytes.size()), path);
+    }
     case VocabFormat::kYaml:
       break;
   }
@@ -98,6 +104,9 @@ void WriteVocabulary(const Vocabulary& voc, const std::string& path, VocabFormat
       return;
     case VocabFormat::kBinary:
       WriteFileAtomic(path, FormatBinary(voc));
+      return;
+    case VocabFormat::kDbow3:
+      WriteFileAtomic(path, FormatDbow3(voc));
       return;
     case VocabFormat::kYaml:
       WriteYamlVocabulary(voc, path);

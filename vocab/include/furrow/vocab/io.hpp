@@ -1,5 +1,6 @@
 // Vocabulary files (ALGORITHM.md 3.6): ORB-SLAM text (ORBvoc.txt), DBoW2 YAML/XML (.yml, .yml.gz
-// through cv::FileStorage) and furrow's binary format (.fvoc). Readers validate the whole tree
+// through cv::FileStorage; DBoW3's YAML too), DBoW3's binary format (.dbow3, uncompressed; layout
+// in vocab/src/dbow3_io.cpp) and furrow's binary format (.fvoc). Readers validate the whole tree
 // and throw InputError(file, "line N" / key / "byte N", reason); writers are atomic.
 //
 // Binary format (.fvoc), version 1, little endian. A 64-byte header:
@@ -19,12 +20,15 @@
 
 namespace furrow::vocab {
 
-enum class VocabFormat { kText, kYaml, kBinary };
+enum class VocabFormat { kText, kYaml, kBinary, kDbow3 };
 /// The formats' names on the command line (--from, --format).
-inline constexpr EnumName<VocabFormat> kVocabFormatNames[] = {
-    {VocabFormat::kText, "text"}, {VocabFormat::kYaml, "yaml"}, {VocabFormat::kBinary, "binary"}};
+inline constexpr EnumName<VocabFormat> kVocabFormatNames[] = {{VocabFormat::kText, "text"},
+                                                              {VocabFormat::kYaml, "yaml"},
+                                                              {VocabFormat::kBinary, "binary"},
+                                                              {VocabFormat::kDbow3, "dbow3"}};
 
-/// By extension: .txt text; .yml .yaml .xml (also .gz) YAML; .fvoc binary. Throws InputError.
+/// By extension: .txt text; .yml .yaml .xml (also .gz) YAML; .fvoc binary; .dbow3 DBoW3 binary.
+/// Throws InputError.
 VocabFormat FormatFromPath(const std::string& path);
 
 Vocabulary ReadVocabulary(const std::string& path);  ///< format from the extension
@@ -36,6 +40,10 @@ Vocabulary ParseText(std::string_view text, const std::string& name);
 std::string FormatText(const Vocabulary& voc);
 Vocabulary ParseBinary(std::string_view bytes, const std::string& name);
 std::string FormatBinary(const Vocabulary& voc);
+/// DBoW3's binary file; a QuickLZ-compressed one is an InputError saying so. The writer's file
+/// is uncompressed, which DBoW3 reads.
+Vocabulary ParseDbow3(std::string_view bytes, const std::string& name);
+std::string FormatDbow3(const Vocabulary& voc);
 
 /// The checksum written in the binary header: the same for a vocabulary whichever file it was
 /// read from. Shown as 16 hex digits by ChecksumHex.
