@@ -1,5 +1,6 @@
 // KITTI odometry sequence: image_0/ (left), image_1/ (right), times.txt, calib.txt with the
 // rectified projection matrices P0, P1; ground truth poses/NN.txt given by path.
+#include <algorithm>
 #include <array>
 #include <filesystem>
 
@@ -15,21 +16,11 @@ using Projection = std::array<double, 12>;
 /// The 12 numbers of line `key:` in calib.txt.
 Projection ProjectionRow(const std::vector<detail::TextLine>& lines, const std::string& key,
                          const std::string& file) {
-  for (const detail::TextLine& line : lines) {
-    const auto fields = detail::SplitFields(line.text);
-    if (fields.empty() || fields[0] != key + ":") continue;
-    if (fields.size() != 13) {
-      throw InputError(file, detail::LineLocation(line.number),
-                       key + " needs 12 numbers, got " + std::to_string(fields.size() - 1));
-    }
-    Projection P;
-    for (std::size_t i = 0; i < 12; ++i) {
-      P[i] = detail::ParseNumber(fields[i + 1], file, line.number,
-                                 key + "[" + std::to_string(i) + "]");
-    }
-    return P;
-  }
-  throw InputError(file, "key " + key, "missing projection matrix");
+  const auto values = detail::KeyNumbers(lines, key, 12, file);
+  if (!values) throw InputError(file, "key " + key, "missing projection matrix");
+  Projection P;
+  std::copy(values->begin(), values->end(), P.begin());
+  return P;
 }
 
 StereoCamera ReadKittiCalib(const std::string& file, const cv::Size& size) {

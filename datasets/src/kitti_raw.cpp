@@ -20,11 +20,11 @@
 // camera with T_rect_imu = R_rect_00 T_cam0_velo T_velo_imu, interpolated to the frame stamps
 // (dataset.oxts_max_dt_s) and expressed relative to the first frame's camera.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "common.hpp"
 #include "furrow/core/angles.hpp"
@@ -155,22 +155,9 @@ struct CalibFile {
     lines = detail::ReadDataLines(path);
   }
   std::vector<double> Numbers(const std::string& key, std::size_t count) const {
-    for (const detail::TextLine& line : lines) {
-      const auto fields = detail::SplitFields(line.text);
-      if (fields.empty() || fields[0] != key + ":") continue;
-      if (count != 0 && fields.size() != count + 1) {
-        throw InputError(path, detail::LineLocation(line.number),
-                         key + " needs " + std::to_string(count) + " numbers, got " +
-                             std::to_string(fields.size() - 1));
-      }
-      std::vector<double> values;
-      for (std::size_t i = 1; i < fields.size(); ++i) {
-        values.push_back(detail::ParseNumber(fields[i], path, line.number,
-                                             key + "[" + std::to_string(i - 1) + "]"));
-      }
-      return values;
-    }
-    throw InputError(path, "key " + key, "missing");
+    std::optional<std::vector<double>> values = detail::KeyNumbers(lines, key, count, path);
+    if (!values) throw InputError(path, "key " + key, "missing");
+    return std::move(*values);
   }
   cv::Size Size(const std::string& key) const {
     const std::vector<double> s = Numbers(key, 2);
@@ -237,7 +224,8 @@ detail::StereoSetup CameraSetup(const std::string& file, const cv::Size& image, 
   return detail::RectifyFromRos(ros, file, "camera 00", "camera 01", rect);
 }
 
-/// calib_cam_to_cam.txt of a drive folder: in it, or in the date folder above it.
+/// A calibration file (`name`: calib_cam_to_cam.txt and the others) of a drive folder: in it, or
+/// in the date folder above it.
 std::string FindCalibration(const fs::path& root, const std::string& name) {
   std::error_code ec;
   if (fs::is_regular_file(root / name, ec)) return root / name;

@@ -106,6 +106,27 @@ double ParseNanoseconds(const std::string& field, const std::string& file, int l
   return static_cast<double>(ns / kGiga) + (static_cast<double>(ns % kGiga) + sub_ns) * 1e-9;
 }
 
+std::optional<std::vector<double>> KeyNumbers(const std::vector<TextLine>& lines,
+                                              const std::string& key, std::size_t count,
+                                              const std::string& file) {
+  for (const TextLine& line : lines) {
+    const auto fields = SplitFields(line.text);
+    if (fields.empty() || fields[0] != key + ":") continue;
+    if (count != 0 && fields.size() != count + 1) {
+      throw InputError(file, LineLocation(line.number),
+                       key + " needs " + std::to_string(count) + " numbers, got " +
+                           std::to_string(fields.size() - 1));
+    }
+    std::vector<double> values;
+    for (std::size_t i = 1; i < fields.size(); ++i) {
+      values.push_back(
+          ParseNumber(fields[i], file, line.number, key + "[" + std::to_string(i - 1) + "]"));
+    }
+    return values;
+  }
+  return std::nullopt;
+}
+
 std::string FormatNanoseconds(double t_s) {
   const double whole = std::floor(t_s);
   const long long frac_ns = std::llround((t_s - whole) * 1e9);

@@ -2,6 +2,7 @@
 // failure is an InputError naming the file, the line and the reason.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,12 @@ double ParseNumber(const std::string& field, const std::string& file, int line,
 /// Parses a nanosecond stamp ("1403715273262142976" or with a fraction) into seconds, keeping
 /// the precision a double allows.
 double ParseNanoseconds(const std::string& field, const std::string& file, int line);
+/// The numbers after `key:` on the first line that starts with it (`count` of them; 0: any
+/// number), or nullopt when no line does. A wrong count or a bad number is an InputError naming
+/// the line ("P0 needs 12 numbers, got 11"; field names "P0[3]").
+std::optional<std::vector<double>> KeyNumbers(const std::vector<TextLine>& lines,
+                                              const std::string& key, std::size_t count,
+                                              const std::string& file);
 /// Nanoseconds of a stamp in seconds, as an integer string (inverse of ParseNanoseconds).
 std::string FormatNanoseconds(double t_s);
 

@@ -121,29 +121,23 @@ Vocabulary ParseDbow3(std::string_view bytes, const std::string& name) {
     throw InputError(name, issue->node == 0 ? "" : "node " + std::to_string(issue->node),
                      issue->reason);
   }
-  // Words: the leaves in node-id order, as DBoW2 and DBoW3 number them.
-  std::vector<int> children(nodes, 0);
-  for (std::uint32_t i = 1; i < nodes; ++i)
-    ++children[t.parent[i]];
-  std::vector<std::uint32_t> leaves;
-  for (std::uint32_t i = 1; i < nodes; ++i) {
-    if (children[i] == 0) leaves.push_back(i);
-  }
+  // Words: the leaves in node-id order, as DBoW2, DBoW3 and Vocabulary number them.
+  Vocabulary voc(std::move(t));
   const auto words = in.Get<std::uint32_t>("the word count");
-  if (words != leaves.size()) {
-    in.Fail(std::to_string(words) + " words listed, the tree has " + std::to_string(leaves.size()) +
-            " leaves");
+  if (words != voc.WordCount()) {
+    in.Fail(std::to_string(words) + " words listed, the tree has " +
+            std::to_string(voc.WordCount()) + " leaves");
   }
   for (std::uint32_t w = 0; w < words; ++w) {
     const auto word = in.Get<std::uint32_t>("a word id");
     const auto node = in.Get<std::uint32_t>("a word's node id");
-    if (word >= leaves.size() || leaves[word] != node) {
+    if (word >= voc.WordCount() || voc.WordNode(word) != node) {
       in.Fail("word " + std::to_string(word) + " -> node " + std::to_string(node) +
               " differs from DBoW2's numbering (leaves in node-id order)");
     }
   }
   if (in.Left() != 0) in.Fail(std::to_string(in.Left()) + " bytes after the last word");
-  return Vocabulary(std::move(t));
+  return voc;
 }
 
 std::string FormatDbow3(const Vocabulary& voc) {
