@@ -73,6 +73,10 @@ struct ImageSource {
 
 ImageSource OpenSource(const std::string& path) {
   ImageSource src;
+  if (fs::is_regular_file(path) && IsImage(path)) {  // one image (say, the left of a pair)
+    src.files.push_back(path);
+    return src;
+  }
   try {
     src.dataset = datasets::OpenDataset(path);
     return src;
@@ -147,19 +151,45 @@ class ExtractionJob {
   ProgressLine progress_{"extracting ORB features, image", "images"};
 };
 
-/// Descriptors of up to max_images images spread evenly over all inputs, in input order.
+/// Images taken from each input: max_images shared out as evenly as the inputs allow. Inputs
+/// are served smallest first; one with fewer images than its share gives all it has and the
+/// rest goes to the others (the largest input takes what division leaves over), so nine equal
+/// logs give a ninth each and a single image file its one image.
+std::vector<std::size_t> ShareImages(const std::vector<std::size_t>& sizes,
+                                     std::size_t max_images) {
+  std::vector<std::size_t> order(sizes.size()), take(sizes.size(), 0);
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return sizes[a] < sizes[b]; });
+  std::size_t remaining = max_images;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t inputs_left = order.size() - k;
+    const std::size_t share = inputs_left == 1 ? remaining : remaining / inputs_left;
+    take[order[k]] = std::min(sizes[order[k]], share);
+    remaining -= take[order[k]];
+  }
+  return take;
+}
+
+/// Descriptors of up to max_images images shared over the inputs (ShareImages), evenly spaced
+/// within each input, in input order. Prints what each input gave when `report` is set.
 std::vector<Descriptors> Extract(const std::vector<std::string>& paths, std::size_t max_images,
-                                 const Extractor& extract, int threads) {
+                                 const Extractor& extract, int threads, bool report) {
   std::vector<ImageSource> sources;
-  std::vector<std::pair<std::size_t, std::size_t>> all, picked;
+  std::vector<std::size_t> sizes;
   for (const std::string& p : paths) {
     sources.push_back(OpenSource(p));
-    for (std::size_t i = 0; i < sources.back().Size(); ++i)
-      all.emplace_back(sources.size() - 1, i);
+    sizes.push_back(sources.back().Size());
   }
-  const std::size_t n = std::min(all.size(), max_images);
-  for (std::size_t j = 0; j < n; ++j)
-    picked.push_back(all[j * all.size() / n]);
+  const std::vector<std::size_t> take = ShareImages(sizes, max_images);
+  std::vector<std::pair<std::size_t, std::size_t>> picked;
+  for (std::size_t s = 0; s < sources.size(); ++s) {
+    for (std::size_t j = 0; j < take[s]; ++j)
+      picked.emplace_back(s, j * sizes[s] / take[s]);
+    if (report)
+      std::printf("input        %s: %zu of %zu images\n", paths[s].c_str(), take[s], sizes[s]);
+  }
   return ExtractionJob(sources, std::move(picked), extract).Run(threads);
 }
 
@@ -199,7 +229,7 @@ int RunTrain(TrainArgs a) {
                           : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const Stopwatch extraction;
   const std::vector<Descriptors> images =
-      Extract(a.inputs, a.max_images, OrbExtractor(a.max_features, a.extractor), threads);
+      Extract(a.inputs, a.max_images, OrbExtractor(a.max_features, a.extractor), threads, true);
   std::size_t features = 0;
   for (const Descriptors& d : images)
     features += d.size();
@@ -270,7 +300,8 @@ void PrintStructure(const vocab::Vocabulary& voc) {
 void PrintUsage(const vocab::Vocabulary& voc, const InfoArgs& a) {
   const int threads = static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const vocab::WordUsage u = vocab::ComputeWordUsage(
-      voc, Extract({a.log}, a.max_images, OrbExtractor(a.max_features, a.extractor), threads));
+      voc,
+      Extract({a.log}, a.max_images, OrbExtractor(a.max_features, a.extractor), threads, false));
   const double n = static_cast<double>(std::max<std::size_t>(1, u.images));
   std::printf("log          %s: %zu images, %.0f features/image\n", a.log.c_str(), u.images,
               static_cast<double>(u.features) / n);
@@ -298,7 +329,8 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
               const std::shared_ptr<std::string>& which) {
   CLI::App* t = sub->add_subcommand(
       "train", "Train a vocabulary on the ORB features of logs or image folders");
-  t->add_option("INPUT", train->inputs, "furrow logs, KITTI/EuRoC folders or image folders")
+  t->add_option("INPUT", train->inputs,
+                "furrow logs, KITTI/EuRoC folders, bags, image folders or image files")
       ->required();
   t->add_option("-o,--output", train->output, "Vocabulary to write (.fvoc binary; .txt, .yml also)")
       ->required();
@@ -313,7 +345,8 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
       ->capture_default_str();
   t->add_option("--scoring", train->scoring, "Scoring: " + Alternatives(vocab::kScoringNames))
       ->capture_default_str();
-  t->add_option("--max-images", train->max_images, "Images used, spread evenly over the inputs")
+  t->add_option("--max-images", train->max_images,
+                "Images used, shared evenly over the inputs (a small input gives all it has)")
       ->capture_default_str();
   t->add_option("--max-features", train->max_features, "ORB features per image")
       ->check(CLI::PositiveNumber)
