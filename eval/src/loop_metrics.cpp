@@ -159,10 +159,16 @@ LoopMetrics EvaluateLoops(const std::vector<MetricsKeyframe>& keyframes,
     if (!revisits[i].any) continue;
     ++m.revisit_keyframes;
     m.recalled_keyframes += recalled[i] ? 1 : 0;
+    if (revisits[i].ref_t[1].empty()) continue;
+    ++m.same_way_keyframes;
+    m.same_way_recalled += recalled[i] ? 1 : 0;
   }
   if (m.evaluated > 0) m.precision = static_cast<double>(m.correct) / m.evaluated;
   if (m.revisit_keyframes > 0) {
     m.recall = static_cast<double>(m.recalled_keyframes) / m.revisit_keyframes;
+  }
+  if (m.same_way_keyframes > 0) {
+    m.recall_same_way = static_cast<double>(m.same_way_recalled) / m.same_way_keyframes;
   }
   m.distance_error_m = Summarise(distance);
   m.translation_error_m = Summarise(translation);

@@ -3,6 +3,7 @@
 #include "furrow/loop/detector.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "furrow/core/errors.hpp"
 #include "furrow/core/stopwatch.hpp"
@@ -41,6 +42,7 @@ LoopResult Detector::Process(std::int64_t keyframe_id, double t_s,
   LoopResult result;
   result.query_id = keyframe_id;
   result.query_t_s = t_s;
+  result.features = static_cast<int>(features.size());
   const vocab::EntryId entry = static_cast<vocab::EntryId>(entries_.size());
 
   // 1. Bag of words of the stereo-matched left descriptors.
@@ -130,19 +132,38 @@ void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::E
   result->times.geometry_ms = geometry.ElapsedMs();
 }
 
+namespace {
+
+/// The island's entries to verify, best first: up to max_entries_tried (one outside improved
+/// mode), each at least min_entry_separation_s from the ones already picked.
+std::vector<const Candidate*> EntriesToTry(const Island& island, const LoopConfig& config) {
+  const std::size_t tries =
+      config.mode == Mode::kImproved
+          ? static_cast<std::size_t>(std::max(1, config.geometry.max_entries_tried))
+          : 1;
+  std::vector<const Candidate*> picked{&island.best};
+  for (const Candidate& c : island.members) {
+    if (picked.size() >= tries) break;
+    bool apart = true;
+    for (const Candidate* p : picked)
+      apart = apart && c.entry != p->entry &&
+              std::abs(c.t_s - p->t_s) >= config.geometry.min_entry_separation_s;
+    if (apart) picked.push_back(&c);
+  }
+  return picked;
+}
+
+}  // namespace
+
 void Detector::VerifyIsland(const Island& island, vocab::EntryId query_entry, LoopResult* result) {
   result->status = LoopStatus::kNoGeometricalConsistency;
-  const int tries = config_.mode == Mode::kImproved
-                        ? std::min(std::max(1, config_.geometry.max_entries_tried),
-                                   static_cast<int>(island.members.size()))
-                        : 1;
-  for (int attempt = 0; attempt < tries; ++attempt) {
-    const Candidate& candidate =
-        attempt == 0 ? island.best : island.members[static_cast<std::size_t>(attempt)];
-    const GeometryResult g =
-        VerifyPair(entries_[query_entry], entries_[candidate.entry], camera_, config_.geometry,
-                   config_.mode, SeedFor(config_.geometry.seed, query_entry, attempt));
-    result->entries_tried = attempt + 1;
+  const std::vector<const Candidate*> tries = EntriesToTry(island, config_);
+  for (std::size_t attempt = 0; attempt < tries.size(); ++attempt) {
+    const Candidate& candidate = *tries[attempt];
+    const GeometryResult g = VerifyPair(
+        entries_[query_entry], entries_[candidate.entry], camera_, config_.geometry, config_.mode,
+        SeedFor(config_.geometry.seed, query_entry, static_cast<int>(attempt)));
+    result->entries_tried = static_cast<int>(attempt) + 1;
     result->geometry = g.diag;
     if (!g.ok) continue;
     result->status = LoopStatus::kLoopDetected;

@@ -84,6 +84,14 @@ std::vector<std::pair<std::string, SampleStats>> StageTimes(
           {"geometry", Summarise(geometry)}};
 }
 
+/// Stereo-matched features of the queries.
+SampleStats FeatureStats(const std::vector<loop::LoopResult>& results) {
+  std::vector<double> n;
+  for (const loop::LoopResult& r : results)
+    n.push_back(r.features);
+  return Summarise(n);
+}
+
 std::vector<std::pair<std::string, int>> StatusCounts(
     const std::vector<loop::LoopResult>& results) {
   std::vector<std::pair<std::string, int>> counts;
@@ -102,7 +110,7 @@ std::string LoopsCsv(const LoopsRun& run) {
        "above_alpha,best_normalised,islands,island_first,island_last,island_score,chain,"
        "entries_tried,matches_left,matches_right,four_way,in_band,ransac_inliers,inliers,rms_px,"
        "tx,ty,tz,qx,qy,qz,qw,gt_distance_m,distance_error_m,translation_error_m,"
-       "rotation_error_deg,correct,bow_ms,query_ms,retrieval_ms,geometry_ms\n";
+       "rotation_error_deg,correct,bow_ms,query_ms,retrieval_ms,geometry_ms,features\n";
   std::unordered_map<std::int64_t, std::size_t> frame_of;
   for (const slam::KeyframeRecord& kf : run.keyframes)
     frame_of[kf.id] = kf.frame_index;
@@ -141,7 +149,7 @@ std::string LoopsCsv(const LoopsRun& run) {
     s << ',' << (c && r.status == loop::LoopStatus::kLoopDetected ? (c->correct ? "1" : "0") : "");
     for (double v : {r.times.bow_ms, r.times.query_ms, r.times.retrieval_ms, r.times.geometry_ms})
       s << ',' << Fixed(v, 4);
-    s << '\n';
+    s << ',' << r.features << '\n';
   }
   return s.str();
 }
@@ -173,6 +181,9 @@ std::string LoopsJson(const LoopsRun& run) {
   j.Number("precision", m ? m->precision : std::nullopt);
   j.Number("recall", m ? m->recall : std::nullopt);
   count("revisit_keyframes", m ? m->revisit_keyframes : 0);
+  j.Number("recall_same_way", m ? m->recall_same_way : std::nullopt);
+  count("same_way_revisit_keyframes", m ? m->same_way_keyframes : 0);
+  WriteStats(&j, "features_per_keyframe", FeatureStats(run.results), false);
   const SampleStats none;
   WriteStats(&j, "distance_error_m", m ? m->distance_error_m : none, false);
   WriteStats(&j, "translation_error_m", m ? m->translation_error_m : none, false);
@@ -218,6 +229,8 @@ std::string LoopsText(const LoopsRun& run) {
     s << ": " << m.correct << " correct, " << m.wrong << " wrong, precision "
       << Percent(m.precision) << ", recall " << Percent(m.recall) << " of " << m.revisit_keyframes
       << " revisiting keyframes\n";
+    s << "  recall " << Percent(m.recall_same_way) << " of the " << m.same_way_keyframes
+      << " that revisit a place seen the same way\n";
     const auto row = [&](const char* name, const SampleStats& st, double unit, const char* u) {
       s << "  " << name << " [" << u << "]: ";
       if (st.count == 0) {
@@ -254,6 +267,9 @@ std::string LoopsText(const LoopsRun& run) {
   s << "\ntiming per keyframe [ms] (median / p95):";
   for (const auto& [name, st] : StageTimes(run.results))
     s << " " << name << " " << Fixed(st.median, 2) << " / " << Fixed(st.p95, 2);
+  const SampleStats features = FeatureStats(run.results);
+  s << "\nstereo features per keyframe: median " << Fixed(features.median, 0) << ", min "
+    << Fixed(features.min, 0) << ", p90 " << Fixed(features.p90, 0);
   s << "\nkeyframes made in " << Fixed(run.keyframes_s, 1) << " s, detection "
     << Fixed(run.detection_s, 1) << " s\n";
   return s.str();

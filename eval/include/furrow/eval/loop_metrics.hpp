@@ -73,6 +73,10 @@ struct LoopMetrics {
   std::optional<double> recall;     ///< revisiting keyframes with a correct detection / all
   int revisit_keyframes = 0;        ///< keyframes revisiting an older one (core/revisit.hpp)
   int recalled_keyframes = 0;
+  /// The same over the keyframes that revisit an older one seen the same way (optical axes
+  /// within max_view_angle_deg): the places a forward camera can recognise.
+  std::optional<double> recall_same_way;
+  int same_way_keyframes = 0, same_way_recalled = 0;
   std::vector<RevisitEvent> events;
   std::vector<DetectionCheck> checks;  ///< per detection, in input order
   SampleStats distance_error_m, translation_error_m, rotation_error_deg;  ///< evaluated, with pose

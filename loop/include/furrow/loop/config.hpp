@@ -68,6 +68,11 @@ struct GeometryConfig {
   int refine_rounds = 4;            ///< outlier classification rounds
   int refine_iterations = 5;        ///< Gauss-Newton iterations per round
   int max_entries_tried = 3;        ///< best entries of the island verified before giving up
+  /// Entries verified after the best are at least this far in time from those tried before
+  /// (0: the next best, whatever their place), seconds. On aliased rows a long island holds
+  /// several look-alike places; spreading the tries covers them instead of the best's
+  /// neighbours.
+  double min_entry_separation_s = 0.0;
   // Mono mode (DLD GEOM_EXHAUSTIVE, DVision FSolver).
   // min_matches plays DLD's min_Fpoints (matches and F inliers; the SLD demo's 20).
   double f_threshold_px = 2.0;  ///< epipolar distance inlier threshold, pixels

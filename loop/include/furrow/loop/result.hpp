@@ -70,6 +70,7 @@ struct LoopResult {
   int inliers = 0;
   double rms_px = 0.0;
   int entries_tried = 0;  ///< island entries geometrically checked
+  int features = 0;       ///< the query's stereo-matched features (its BoW and database entry)
   RetrievalDiagnostics retrieval;
   GeometryDiagnostics geometry;  ///< of the last entry tried (the accepted one on success)
   LoopTimes times;
