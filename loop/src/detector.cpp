@@ -128,20 +128,24 @@ void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::E
   }
   // 6. Geometric check.
   const Stopwatch geometry;
-  VerifyIsland(island, query_entry, result);
+  VerifyIsland(island, results, query_entry, result);
   result->times.geometry_ms = geometry.ElapsedMs();
 }
 
 namespace {
 
 /// The island's entries to verify, best first: up to max_entries_tried (one outside improved
-/// mode), each at least min_entry_separation_s from the ones already picked.
-std::vector<const Candidate*> EntriesToTry(const Island& island, const LoopConfig& config) {
+/// mode), each at least min_entry_separation_s from the ones already picked; `predicted`, when
+/// set, second.
+std::vector<const Candidate*> EntriesToTry(const Island& island, const LoopConfig& config,
+                                           const Candidate* predicted) {
   const std::size_t tries =
       config.mode == Mode::kImproved
           ? static_cast<std::size_t>(std::max(1, config.geometry.max_entries_tried))
           : 1;
   std::vector<const Candidate*> picked{&island.best};
+  if (predicted != nullptr && predicted->entry != island.best.entry && tries > 1)
+    picked.push_back(predicted);
   for (const Candidate& c : island.members) {
     if (picked.size() >= tries) break;
     bool apart = true;
@@ -153,11 +157,30 @@ std::vector<const Candidate*> EntriesToTry(const Island& island, const LoopConfi
   return picked;
 }
 
+/// The result nearest in time to `t_s`, if within `window_s`; null when none.
+const Candidate* Nearest(const std::vector<Candidate>& results, double t_s, double window_s) {
+  const Candidate* best = nullptr;
+  for (const Candidate& c : results) {
+    if (std::abs(c.t_s - t_s) <= window_s &&
+        (best == nullptr || std::abs(c.t_s - t_s) < std::abs(best->t_s - t_s)))
+      best = &c;
+  }
+  return best;
+}
+
 }  // namespace
 
-void Detector::VerifyIsland(const Island& island, vocab::EntryId query_entry, LoopResult* result) {
+void Detector::VerifyIsland(const Island& island, const std::vector<Candidate>& results,
+                            vocab::EntryId query_entry, LoopResult* result) {
   result->status = LoopStatus::kNoGeometricalConsistency;
-  const std::vector<const Candidate*> tries = EntriesToTry(island, config_);
+  const Candidate* predicted = nullptr;
+  const double since_loop = result->query_t_s - last_loop_query_t_s_;
+  if (config_.mode == Mode::kImproved && has_last_loop_ && config_.geometry.track_window_s > 0.0 &&
+      since_loop <= config_.retrieval.max_query_gap_s) {
+    predicted =
+        Nearest(results, last_loop_match_t_s_ + since_loop, config_.geometry.track_window_s);
+  }
+  const std::vector<const Candidate*> tries = EntriesToTry(island, config_, predicted);
   for (std::size_t attempt = 0; attempt < tries.size(); ++attempt) {
     const Candidate& candidate = *tries[attempt];
     const GeometryResult g = VerifyPair(
@@ -167,6 +190,9 @@ void Detector::VerifyIsland(const Island& island, vocab::EntryId query_entry, Lo
     result->geometry = g.diag;
     if (!g.ok) continue;
     result->status = LoopStatus::kLoopDetected;
+    has_last_loop_ = true;
+    last_loop_query_t_s_ = result->query_t_s;
+    last_loop_match_t_s_ = candidate.t_s;
     result->match_id = candidate.keyframe_id;
     result->match_t_s = candidate.t_s;
     result->has_pose = g.has_pose;

@@ -88,12 +88,11 @@ GeometryResult VerifyPair(const EntryFeatures& query, const EntryFeatures& match
   GeometryResult result;
   GeometryDiagnostics& diag = result.diag;
   const std::vector<Match> left = RatioMatches(match.left, query.left, config.ratio);
-  const std::vector<Match> right = RatioMatches(match.right, query.right, config.ratio);
   diag.matches_left = static_cast<int>(left.size());
+  if (diag.matches_left < config.min_matches) return result;  // right not matched: -1
+  const std::vector<Match> right = RatioMatches(match.right, query.right, config.ratio);
   diag.matches_right = static_cast<int>(right.size());
-  if (diag.matches_left < config.min_matches || diag.matches_right < config.min_matches) {
-    return result;
-  }
+  if (diag.matches_right < config.min_matches) return result;
   const std::vector<Match> both = IntersectMatches(left, right, static_cast<int>(match.size()));
   diag.four_way = static_cast<int>(both.size());
   if (diag.four_way < config.min_matches) return result;

@@ -144,11 +144,30 @@ TEST(Detector, RejectsARevisitWhoseGeometryIsScrambled) {
   RunSummary s = RunDetector(c, {});
   EXPECT_EQ(s.loops, 0);
   EXPECT_GT(s.status_counts[LoopStatus::kNoGeometricalConsistency], 15);
-  for (const LoopResult& r : s.results) {  // the best three entries of the island were tried
+  for (const LoopResult& r : s.results) {  // the island's best entries were tried
     if (r.status == LoopStatus::kNoGeometricalConsistency) {
-      EXPECT_EQ(r.entries_tried, std::min(3, r.retrieval.island_size));
+      EXPECT_EQ(r.entries_tried,
+                std::min(LoopConfig{}.geometry.max_entries_tried, r.retrieval.island_size));
     }
   }
+}
+
+TEST(Detector, TrackingTheRevisitKeepsEveryLoopRightAndLosesNone) {
+  // After a loop, the entry the loop predicts is tried after the best (track_window_s): on the
+  // corridor's revisit it finds at least the loops the scores alone find, each as accurate.
+  const Corridor c = MakeCorridor(3);
+  LoopConfig off;
+  off.geometry.track_window_s = 0.0;
+  off.geometry.max_entries_tried = 2;
+  LoopConfig on = off;
+  on.geometry.track_window_s = LoopConfig{}.geometry.track_window_s;
+  ASSERT_GT(on.geometry.track_window_s, 0.0);
+  const RunSummary without = RunDetector(c, off), with = RunDetector(c, on);
+  EXPECT_GT(without.loops, 0);
+  EXPECT_GE(with.loops, without.loops);
+  EXPECT_EQ(with.loops_first_pass, 0);
+  EXPECT_LT(with.max_translation_error_m, 0.05);
+  EXPECT_LT(with.max_rotation_error_deg, 0.5);
 }
 
 TEST(Detector, RejectsARevisitWhoseRightDescriptorsAreRandom) {

@@ -73,6 +73,11 @@ struct GeometryConfig {
   /// several look-alike places; spreading the tries covers them instead of the best's
   /// neighbours.
   double min_entry_separation_s = 0.0;
+  /// After a loop, a query within max_query_gap_s of it also tries, right after the best, the
+  /// database result nearest to where the loop predicts, if within this (the loop's match stamp
+  /// plus the time since its query), seconds; 0 disables. A revisit is driven as a stretch: once
+  /// closed, its next place is known better than an aliased score can say.
+  double track_window_s = 1.0;
   // Mono mode (DLD GEOM_EXHAUSTIVE, DVision FSolver).
   // min_matches plays DLD's min_Fpoints (matches and F inliers; the SLD demo's 20).
   double f_threshold_px = 2.0;  ///< epipolar distance inlier threshold, pixels

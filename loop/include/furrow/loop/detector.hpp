@@ -42,7 +42,9 @@ class Detector {
   void Detect(const std::vector<Candidate>& results, double ns, vocab::EntryId query_entry,
               LoopResult* result);
   /// Stage 6 over the island's best entries, best first.
-  void VerifyIsland(const Island& island, vocab::EntryId query_entry, LoopResult* result);
+  /// `results` (the database's, best first) hold the entry a recent loop predicts.
+  void VerifyIsland(const Island& island, const std::vector<Candidate>& results,
+                    vocab::EntryId query_entry, LoopResult* result);
 
   const vocab::Vocabulary& vocabulary_;
   StereoCamera camera_;
@@ -52,6 +54,9 @@ class Detector {
   std::vector<EntryFeatures> entries_;  ///< per database entry
   vocab::BowVector previous_bow_;       ///< the previous keyframe's, for ns
   bool has_previous_ = false;
+  /// The last loop detected (improved mode), for the entry it predicts (track_window_s).
+  bool has_last_loop_ = false;
+  double last_loop_query_t_s_ = 0.0, last_loop_match_t_s_ = 0.0;
   TemporalWindow window_;
 };
 
