@@ -75,8 +75,6 @@ std::vector<Field<GeometryConfig>> GeometryFields() {
                   "Gauss-Newton iterations per refinement round"),
       NumberField("max_entries_tried", &C::max_entries_tried, "-", Range::AtLeast(1.0),
                   "best entries of the island verified before giving up"),
-      NumberField("min_entry_separation_s", &C::min_entry_separation_s, "s", Range::AtLeast(0.0),
-                  "entries tried after the best are this far in time from the ones before"),
       NumberField("track_window_s", &C::track_window_s, "s", Range::AtLeast(0.0),
                   "after a loop, also try the entry within this of where it predicts (0: off)"),
       NumberField("f_threshold_px", &C::f_threshold_px, "px", Range::Positive(),

@@ -135,8 +135,7 @@ void Detector::Detect(const std::vector<Candidate>& results, double ns, vocab::E
 namespace {
 
 /// The island's entries to verify, best first: up to max_entries_tried (one outside improved
-/// mode), each at least min_entry_separation_s from the ones already picked; `predicted`, when
-/// set, second.
+/// mode) by descending score, with `predicted`, when set, second.
 std::vector<const Candidate*> EntriesToTry(const Island& island, const LoopConfig& config,
                                            const Candidate* predicted) {
   const std::size_t tries =
@@ -148,11 +147,9 @@ std::vector<const Candidate*> EntriesToTry(const Island& island, const LoopConfi
     picked.push_back(predicted);
   for (const Candidate& c : island.members) {
     if (picked.size() >= tries) break;
-    bool apart = true;
-    for (const Candidate* p : picked)
-      apart = apart && c.entry != p->entry &&
-              std::abs(c.t_s - p->t_s) >= config.geometry.min_entry_separation_s;
-    if (apart) picked.push_back(&c);
+    const bool taken = std::any_of(picked.begin(), picked.end(),
+                                   [&](const Candidate* p) { return p->entry == c.entry; });
+    if (!taken) picked.push_back(&c);
   }
   return picked;
 }

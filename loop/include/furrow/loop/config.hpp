@@ -68,11 +68,6 @@ struct GeometryConfig {
   int refine_rounds = 4;            ///< outlier classification rounds
   int refine_iterations = 5;        ///< Gauss-Newton iterations per round
   int max_entries_tried = 3;        ///< best entries of the island verified before giving up
-  /// Entries verified after the best are at least this far in time from those tried before
-  /// (0: the next best, whatever their place), seconds. On aliased rows a long island holds
-  /// several look-alike places; spreading the tries covers them instead of the best's
-  /// neighbours.
-  double min_entry_separation_s = 0.0;
   /// After a loop, a query within max_query_gap_s of it also tries, right after the best, the
   /// database result nearest to where the loop predicts, if within this (the loop's match stamp
   /// plus the time since its query), seconds; 0 disables. A revisit is driven as a stretch: once
