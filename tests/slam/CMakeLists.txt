@@ -19,3 +19,9 @@ furrow_test(furrow_slam_loops_e2e_tests
   LABEL e2e PROCESSORS 1)
 target_compile_definitions(furrow_slam_loops_e2e_tests PRIVATE
   FURROW_DEFAULT_VOCAB="${PROJECT_SOURCE_DIR}/vocab/furrow_default.fvoc")
+# The loop's geometric check on real pairs of ../shared/data (KITTI raw, EuRoC) against their
+# ground truth; skipped without it.
+furrow_test(furrow_slam_real_pairs_e2e_tests
+  SOURCES loop_real_pairs_e2e_test.cpp
+  DEPS furrow_slam furrow_datasets furrow_eval
+  LABEL e2e)
