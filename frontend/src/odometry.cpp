@@ -161,6 +161,7 @@ TrackResult Odometry::TrackFrame(const StereoFrame& frame, StereoFeatures featur
       new_reference.create || attempt.inliers < config_.keyframe.reference_min_inliers;
   const std::int64_t id = next_keyframe_id_;
   result.edge = EdgeTo(id, attempt.T_kf_c, attempt.information);
+  result.measured = OdometryEdge{keyframe_->id, id, attempt.T_kf_c, attempt.information};
   Keyframe keyframe = NewKeyframe(frame, std::move(features), T_w_c, reference);
   if (!reference) last_keyframe_ = {id, attempt.T_kf_c};
   result.status = TrackStatus::kNewKeyframe;

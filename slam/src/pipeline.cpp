@@ -122,9 +122,9 @@ void Pipeline::AddKeyframe(frontend::TrackResult& r, std::size_t frame_index) {
   acceptance_.AddKeyframe(kf.id, kf.segment, kf.T_w_c, r.edge);
   current_keyframe_ = kf.id;
   optimizer_->AddNode(kf.id, kf.T_w_c);
-  if (r.edge) {
-    optimizer_->AddEdge(r.edge->prev_id, r.edge->cur_id, r.edge->T_prev_cur,
-                        odometry_scale_ * r.edge->information, EdgeKind::kOdometry);
+  if (r.measured) {
+    optimizer_->AddEdge(r.measured->prev_id, r.measured->cur_id, r.measured->T_prev_cur,
+                        odometry_scale_ * r.measured->information, EdgeKind::kOdometry);
   }
   if (!detector_) return;
   const Stopwatch watch;

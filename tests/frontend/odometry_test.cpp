@@ -150,6 +150,20 @@ TEST(Odometry, KeyframesTrackedAgainstOneReferenceChainTheirEdges) {
   EXPECT_NE(keyframes[3].reason.find("> 0.29 m"), std::string::npos) << keyframes[3].reason;
   EXPECT_NE(keyframes[2].reason.find("> 0.09 m"), std::string::npos) << keyframes[2].reason;
   EXPECT_NEAR(keyframes[4].edge->information(0, 0) / first, 1.0, 0.2);
+  // The measured edges come from the reference each keyframe was tracked against: keyframes 1
+  // to 3 from keyframe 0, 4 to 6 from keyframe 3; they are the keyframes' poses in it, with the
+  // tracking's information (the chained edge of keyframe 1 is the same measurement).
+  for (std::size_t i = 1; i < keyframes.size(); ++i) {
+    const TrackResult& r = keyframes[i];
+    ASSERT_TRUE(r.measured.has_value()) << i;
+    const std::size_t reference = i <= 3 ? 0 : 3;
+    EXPECT_EQ(r.measured->prev_id, keyframes[reference].keyframe->id) << i;
+    EXPECT_EQ(r.measured->cur_id, r.keyframe->id) << i;
+    const Pose in_reference = keyframes[reference].keyframe->T_w_c.Inverse() * r.keyframe->T_w_c;
+    EXPECT_LT((in_reference.translation() - r.measured->T_prev_cur.translation()).norm(), 1e-9);
+    EXPECT_NEAR(r.measured->T_prev_cur.translation().x(), TrueX(2 * (i - reference)), 3e-3) << i;
+  }
+  EXPECT_EQ(keyframes[1].measured->information, keyframes[1].edge->information);
 }
 
 TEST(Odometry, AReferenceThatNoLongerTracksGivesWayToTheNewestKeyframe) {

@@ -81,9 +81,10 @@ std::vector<Field<TrackingConfig>> TrackingFields();
 /// for as long as it tracks well (and given up for the newest keyframe when a frame no longer
 /// tracks against it), so that the odometry composes fewer reference-to-reference poses, each
 /// of which adds its own error. By default every keyframe is the reference: apart (5 m), the
-/// KITTI raw drive's drift falls from 0.75 % / 0.61 deg/100 m to 0.62 % / 0.30, but the pose
-/// graph treats the edges from one reference as independent and the loop-corrected trajectory
-/// of the simulated field gets worse (README, "Keyframes and the tracking reference").
+/// KITTI raw drive's drift falls from 0.75 % / 0.61 deg/100 m to 0.62 % / 0.30, but the
+/// odometry's scale bias grows on the simulated field and its loop-corrected trajectory gets
+/// worse, although the pose graph takes the edges as measured from the reference
+/// (TrackResult::measured; README, "Keyframes and the tracking reference").
 struct KeyframeConfig {
   double max_translation_m = 0.5;     ///< new keyframe after this translation, metres
   double max_rotation_deg = 10.0;     ///< new keyframe (and reference) after this rotation, deg

@@ -55,6 +55,11 @@ struct TrackResult {
   double reprojection_rms_px = 0.0;  ///< inliers' (u_l, v, u_r) residual RMS
   std::optional<Keyframe> keyframe;  ///< when a keyframe was made
   std::optional<OdometryEdge> edge;  ///< with a keyframe that follows one in its segment
+  /// The same keyframe's pose as it was measured: in the tracking reference it was tracked
+  /// against (prev_id is the reference's id), with the tracking's information. Equal to `edge`
+  /// when the reference is the previous keyframe; the pose graph takes this one, since the edges
+  /// from one reference are then measured, not composed (`edge` is the chain the loop checks walk).
+  std::optional<OdometryEdge> measured;
   StageTimesMs times;
 };
 
