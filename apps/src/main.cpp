@@ -10,6 +10,7 @@
 
 #include "commands/commands.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/staged_output.hpp"
 
 namespace {
 
@@ -61,6 +62,9 @@ int main(int argc, char** argv) {
   try {
     cv::setNumThreads(0);  // threading, if any, is the pipeline's own, never OpenCV's pool
     return Dispatch(app, runners);
+  } catch (const furrow::Interrupted& e) {
+    std::cerr << "furrow: " << e.what() << "\n";
+    return 128 + e.signal();
   } catch (const furrow::InternalError& e) {
     std::cerr << "furrow: " << e.what() << "\n";
     return kInternalError;

@@ -15,4 +15,15 @@ std::vector<Field<FurrowConfig>> FurrowTable() {
   });
 }
 
+std::vector<Ordering> FurrowOrderings() {
+  return {
+      {"frontend.stereo.min_depth_m", "frontend.stereo.max_depth_m", true},
+      {"loop.geometry.min_depth_m", "loop.geometry.max_depth_m", true},
+      {"frontend.orb.min_fast", "frontend.orb.ini_fast", false},
+      {"frontend.tracking.search_radius_px", "frontend.tracking.wide_radius_px", false},
+      {"frontend.tracking.min_pnp_inliers", "frontend.tracking.min_init_points", false},
+      {"loop.geometry.min_inliers", "loop.geometry.min_matches", false},
+  };
+}
+
 }  // namespace furrow::config

@@ -15,4 +15,13 @@ namespace furrow::config {
 /// Every key of every section, in README order.
 std::vector<Field<FurrowConfig>> FurrowTable();
 
+/// A constraint between two keys: `lesser` below `greater` (or at most it, when not strict).
+struct Ordering {
+  const char* lesser;
+  const char* greater;
+  bool strict;
+};
+/// The cross-key constraints ParseConfig checks after the ranges (config/README.md lists them).
+std::vector<Ordering> FurrowOrderings();
+
 }  // namespace furrow::config

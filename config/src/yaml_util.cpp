@@ -114,6 +114,12 @@ std::string ReadInt(const YAML::Node& node, int* out) {
   if (!IsPlain(node)) return "expected an integer, got " + Describe(node);
   const std::string s = node.Scalar();
   const std::string digits = WithoutPlus(s);
+  const std::size_t first = digits.rfind('-', 0) == 0 ? 1 : 0;
+  if (digits.size() > first + 1 && digits[first] == '0') {
+    const std::size_t lead = std::min(digits.find_first_not_of('0', first), digits.size() - 1);
+    return "integer " + s + " has a leading zero (decimal in YAML 1.2, octal in 1.1): write " +
+           digits.substr(0, first) + digits.substr(lead);
+  }
   int v = 0;
   const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v);
   if (ec == std::errc::result_out_of_range) return "integer out of the range of an int: " + s;

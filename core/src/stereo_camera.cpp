@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "furrow/core/format.hpp"
+
 namespace furrow {
 
 std::string StereoCamera::Validate() const {
@@ -12,6 +14,32 @@ std::string StereoCamera::Validate() const {
   if (baseline_m <= 0.0)
     return "baseline must be positive (got " + std::to_string(baseline_m) + " m)";
   if (width <= 0 || height <= 0) return "image size must be positive";
+  return Plausibility();
+}
+
+std::string StereoCamera::Plausibility() const {
+  const auto num = [](double v) { return General(v, 6); };
+  if (width > kMaxImageSidePx || height > kMaxImageSidePx) {
+    return "image size " + std::to_string(width) + "x" + std::to_string(height) +
+           " is implausible (at most " + std::to_string(kMaxImageSidePx) + " px a side)";
+  }
+  const double fov_deg = 2.0 * std::atan(0.5 * width / fx) * 180.0 / M_PI;
+  if (fov_deg < kMinFovDeg || fov_deg > kMaxFovDeg) {
+    return "focal length fx " + num(fx) + " px gives a " + num(fov_deg) +
+           " deg field of view across " + std::to_string(width) +
+           " px (plausible: " + num(kMinFovDeg) + " to " + num(kMaxFovDeg) + " deg)";
+  }
+  if (fy / fx < 1.0 / kMaxAspect || fy / fx > kMaxAspect) {
+    return "focal lengths fx " + num(fx) + " and fy " + num(fy) + " px differ implausibly";
+  }
+  if (cx < -0.5 * width || cx > 1.5 * width || cy < -0.5 * height || cy > 1.5 * height) {
+    return "principal point (" + num(cx) + ", " + num(cy) + ") px lies far outside the " +
+           std::to_string(width) + "x" + std::to_string(height) + " image";
+  }
+  if (baseline_m < kMinBaselineM || baseline_m > kMaxBaselineM) {
+    return "baseline " + num(baseline_m) + " m is implausible for a stereo rig (" +
+           num(kMinBaselineM) + " to " + num(kMaxBaselineM) + " m)";
+  }
   return "";
 }
 

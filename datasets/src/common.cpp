@@ -5,6 +5,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/datasets/dataset.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 
 namespace furrow::datasets::detail {
@@ -99,7 +100,7 @@ void AssignStamps(const std::string& times_path, std::vector<FrameFiles>* frames
 cv::Mat LoadGray(const std::string& path, const cv::Size& expected) {
   cv::Mat image = ReadGray(path);
   if (image.size() != expected) {
-    throw InputError(
+    throw ImageSizeMismatch(
         path, "",
         "image is " + SizeText(image.size()) + " but the calibration says " + SizeText(expected));
   }

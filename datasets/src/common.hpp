@@ -91,7 +91,8 @@ Trajectory InterpolateAt(const Trajectory& samples, const std::vector<double>& s
 Trajectory LoadGroundTruth(const std::string& path, const Pose& T_x_crect,
                            const std::vector<double>& stamps, double max_dt_s,
                            std::vector<std::string>* warnings);
-/// Adds a warning when `ground_truth` covers fewer than `frames` stamps.
+/// Adds a warning when `ground_truth` covers fewer than `frames` stamps; throws InputError when
+/// it covers none of them (a ground truth that scores nothing is bad input, not a warning).
 void WarnUncovered(const std::string& path, std::size_t covered, std::size_t frames,
                    std::vector<std::string>* warnings);
 

@@ -38,6 +38,11 @@ Trajectory InterpolateAt(const Trajectory& samples, const std::vector<double>& s
 void WarnUncovered(const std::string& path, std::size_t covered, std::size_t frames,
                    std::vector<std::string>* warnings) {
   if (covered == frames) return;
+  if (covered == 0) {
+    throw InputError(path, "",
+                     "ground truth covers none of the " + std::to_string(frames) +
+                         " frames: no stamp is near a frame's (check its clock and units)");
+  }
   warnings->push_back("ground truth " + path + " covers " + std::to_string(covered) + " of " +
                       std::to_string(frames) + " frames; the others have no ground-truth pose");
 }

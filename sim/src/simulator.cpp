@@ -115,6 +115,9 @@ void Validate(const SimConfig& c) {
   Require(std::lround(544.0 * c.scale) >= 16, "scale", "images would be smaller than 16 rows");
   Require(c.duration_s > 0.0 && c.duration_s <= 86400.0, "duration_s", "must be in (0, 86400]");
   Require(c.rate_hz > 0.0 && c.rate_hz <= 1000.0, "rate_hz", "must be in (0, 1000]");
+  Require(std::llround(c.duration_s * c.rate_hz) >= 2, "duration_s",
+          "must give at least 2 frames (" + General(2.0 / c.rate_hz, 6) + " s at " +
+              General(c.rate_hz, 6) + " Hz)");
   Require(c.camera_height_m >= 0.3 && c.camera_height_m <= 10.0, "camera_height_m",
           "must be in [0.3, 10]");
   Require(c.camera_pitch_deg >= -20.0 && c.camera_pitch_deg <= 45.0, "camera_pitch_deg",

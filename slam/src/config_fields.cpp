@@ -26,7 +26,7 @@ std::vector<Field<PipelineConfig>> PipelineFields() {
                   "odometry evidence: minimum rotation drift sigma per 100 m of path"),
       NumberField("drift_inflation", &C::drift_inflation, "-", Range::AtLeast(1.0),
                   "odometry evidence: allowance = this times the drift rate the kept loops imply"),
-      NumberField("max_clique_expansions", &C::max_clique_expansions, "-", Range::AtLeast(1),
+      NumberField("max_clique_expansions", &C::max_clique_expansions, "-", Range::Closed(1, 1e7),
                   "consistent-set search: branch-and-bound nodes per new loop at most"),
       NumberField("inject_false_loops", &C::inject_false_loops, "-", Range::Closed(0.0, 1.0),
                   "experiment: fraction of verified loops given an aliased twin (0: off)"),

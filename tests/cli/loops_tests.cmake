@@ -28,6 +28,8 @@ furrow_cli_test(loops_bad_radius 2 ARGS loops ${LOOPS_TINY} --gt-radius -1
   ERR "--gt-radius" ERR_LINES 1)
 furrow_cli_test(loops_verify_out_of_range 2 ARGS loops verify ${LOOPS_TINY} --query 0
   --match 10 ERR "--match: frame 10 is out of range: the log has 10 frames" ERR_LINES 1)
+furrow_cli_test(loops_verify_same_frame 2 ARGS loops verify ${LOOPS_TINY} --query 4 --match 4
+  ERR "--match: is the query frame \\(4\\): a loop needs two different frames" ERR_LINES 1)
 furrow_cli_test(loops_verify_missing_log 2 ARGS loops verify /nonexistent/furrow-log --query 0
   --match 1 ERR "/nonexistent/furrow-log" ERR_LINES 1)
 furrow_cli_test(loops_env_vocab_missing 2 RAW
@@ -43,6 +45,7 @@ furrow_cli_test(loops_verify_json 0 ARGS loops verify ${LOOPS_TINY} --query 9 --
 furrow_cli_test(loops_verify_text 0 ARGS loops verify ${LOOPS_TINY} --query 1 --match 0
   OUT "ratio matches left [0-9]+, right .*status [A-Z_]+.*ground truth: cameras [0-9.]+ m apart")
 foreach(t loops_missing_vocab loops_bad_mode loops_bad_radius loops_verify_out_of_range
+          loops_verify_same_frame
           loops_env_vocab_missing loops_tiny_json loops_verify_json loops_verify_text)
   set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED loops_tiny)
 endforeach()

@@ -5,12 +5,14 @@
 set(RUN_OUT ${CMAKE_CURRENT_BINARY_DIR}/run_out)
 set(RUN_NOIMAGES ${CMAKE_CURRENT_BINARY_DIR}/run_noimages_log)
 set(RUN_CORRUPT ${CMAKE_CURRENT_BINARY_DIR}/run_corrupt_log)
+set(RUN_BAD ${CMAKE_CURRENT_BINARY_DIR}/run_bad)
 set(RUN_FILES trajectory_odometry.txt trajectory_loops.txt keyframes.csv loops.csv graph.g2o
               metrics.json run.yaml report.html)
 
 add_test(NAME cli.run_make_broken_logs
          COMMAND ${CMAKE_COMMAND} -DSRC=${LOOPS_TINY} -DNO_IMAGES=${RUN_NOIMAGES}
-                 -DCORRUPT=${RUN_CORRUPT} -P ${CMAKE_CURRENT_SOURCE_DIR}/make_broken_logs.cmake)
+                 -DCORRUPT=${RUN_CORRUPT} -DBAD_PREFIX=${RUN_BAD}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/make_broken_logs.cmake)
 set_tests_properties(cli.run_make_broken_logs PROPERTIES LABELS unit FIXTURES_SETUP run_broken
                                                          FIXTURES_REQUIRED loops_tiny)
 
@@ -38,6 +40,39 @@ furrow_cli_test(run_bad_inject 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/bad_inject
   --inject-false-loops 1.5 ERR "--inject-false-loops.*\\[0, 1\\]" ERR_LINES 1
   CLEAN ${RUN_OUT}/bad_inject NO_PATH ${RUN_OUT}/bad_inject)
 
+# Issue 19: degenerate input ends at once with one line and no output folder.
+furrow_cli_test(run_implausible_fx 2 ARGS run ${RUN_BAD}_FX -o ${RUN_OUT}/fx
+  ERR "run_bad_FX/calib.yaml: focal length fx 1e\\+12 px gives a .* deg field of view" ERR_LINES 1
+  CLEAN ${RUN_OUT}/fx NO_PATH ${RUN_OUT}/fx)
+furrow_cli_test(run_implausible_baseline 2 ARGS run ${RUN_BAD}_BASE -o ${RUN_OUT}/base
+  ERR "calib.yaml: baseline 1e-09 m is implausible" ERR_LINES 1 CLEAN ${RUN_OUT}/base
+  NO_PATH ${RUN_OUT}/base)
+furrow_cli_test(run_width_mismatch 2 ARGS run ${RUN_BAD}_WIDTH -o ${RUN_OUT}/width
+  ERR "left/000000.png: image is [0-9]+x[0-9]+ but the calibration says" ERR_LINES 1
+  CLEAN ${RUN_OUT}/width NO_PATH ${RUN_OUT}/width)
+furrow_cli_test(run_gt_no_overlap 2 ARGS run ${LOOPS_TINY} --gt ${RUN_BAD}_gt_far.txt
+  -o ${RUN_OUT}/gt_far ERR "run_bad_gt_far.txt: ground truth covers none of the 10 frames"
+  ERR_LINES 1 CLEAN ${RUN_OUT}/gt_far NO_PATH ${RUN_OUT}/gt_far)
+furrow_cli_test(run_config_depth_order 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/depth_order
+  --config ${CMAKE_CURRENT_SOURCE_DIR}/run_depth_order.yaml
+  ERR "min_depth_m: value 60 must be less than frontend.stereo.max_depth_m \\(50\\)" ERR_LINES 1
+  CLEAN ${RUN_OUT}/depth_order NO_PATH ${RUN_OUT}/depth_order)
+# An output name taken by a folder: refused before any work, the folder untouched.
+add_test(NAME cli.run_make_blocked_output
+         COMMAND ${CMAKE_COMMAND} -E make_directory ${RUN_OUT}/blocked/metrics.json)
+set_tests_properties(cli.run_make_blocked_output PROPERTIES LABELS unit
+                                                            FIXTURES_SETUP run_blocked)
+furrow_cli_test(run_output_blocked 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/blocked
+  ERR "blocked/metrics.json: is in the way of an output: not a regular file" ERR_LINES 1
+  NO_PATH ${RUN_OUT}/blocked/trajectory_loops.txt NEEDS run_blocked)
+# An earlier run's file that this run does not write (a bag run's ground truth) is removed.
+add_test(NAME cli.run_make_stale_output
+         COMMAND sh -c "mkdir -p '${RUN_OUT}/stale' && echo stale > '${RUN_OUT}/stale/ground_truth.txt'")
+set_tests_properties(cli.run_make_stale_output PROPERTIES LABELS unit FIXTURES_SETUP run_stale)
+furrow_cli_test(run_stale_output_removed 0 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/stale --no-loops
+  FILES ${RUN_OUT}/stale/trajectory_loops.txt NO_PATH ${RUN_OUT}/stale/ground_truth.txt
+  NEEDS run_stale)
+
 # An unreadable image in the middle: a warning naming it, a gap, the run completes.
 furrow_cli_test(run_corrupt_gap 0 ARGS run ${RUN_CORRUPT} -o ${RUN_OUT}/gap --no-loops
   ERR "warning: frame 5: .*left/000005.png.*treated as a gap" CLEAN ${RUN_OUT}/gap
@@ -63,6 +98,12 @@ furrow_cli_test(run_drift_uncheckable 3 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/dri
   --max-drift-pct 1 ERR "--max-drift-pct cannot be checked" ERR_LINES 1)
 furrow_cli_test(demo_help 0 ARGS demo --help OUT "--cache.*--vocab")
 
+foreach(t run_gt_no_overlap run_config_depth_order run_output_blocked run_stale_output_removed)
+  set_property(TEST cli.${t} APPEND PROPERTY FIXTURES_REQUIRED loops_tiny)
+endforeach()
+foreach(t run_gt_no_overlap run_implausible_fx run_implausible_baseline run_width_mismatch)
+  set_property(TEST cli.${t} APPEND PROPERTY FIXTURES_REQUIRED "loops_tiny;run_broken")
+endforeach()
 foreach(t run_no_output run_missing_vocab run_bad_config_key run_bad_align run_bad_max_ate
           run_bad_inject run_tiny run_max_ate_missed run_max_ate_met run_min_loops_missed run_drift_uncheckable)
   set_tests_properties(cli.${t} PROPERTIES FIXTURES_REQUIRED loops_tiny)

@@ -5,8 +5,11 @@ furrow_cli_test(simulate_negative_scale 2 ARGS simulate -o ${SIM_OUT}_neg --scal
   ERR "--scale" ERR_LINES 1)
 furrow_cli_test(simulate_unknown_scenario 2 ARGS simulate -o ${SIM_OUT}_bad --scenario vineyard
   ERR "vineyard" ERR_LINES 1)
-furrow_cli_test(simulate_unwritable_folder 2 ARGS simulate -o /proc/furrow-sim --duration-s 0.1
+furrow_cli_test(simulate_unwritable_folder 2 ARGS simulate -o /proc/furrow-sim --duration-s 0.2
   --scale 0.25 ERR "cannot create" ERR_LINES 1)
+furrow_cli_test(simulate_too_short 2 ARGS simulate -o ${SIM_OUT}_short --duration-s 1e-9
+  ERR "--duration-s: must give at least 2 frames \\(0.2 s at 10 Hz\\)" ERR_LINES 1
+  NO_PATH ${SIM_OUT}_short)
 add_test(NAME cli.simulate_writes_a_furrow_log
          COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow> -DOUT=${SIM_OUT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_simulate.cmake)

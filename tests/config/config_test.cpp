@@ -100,6 +100,60 @@ TEST(ParseConfig, RangeEndsAreAccepted) {
   EXPECT_EQ(ParseConfig("dataset: {max_pair_dt_s: 0}", "x").dataset.max_pair_dt_s, 0.0);
 }
 
+TEST(ParseConfig, KeysBoundedByOtherKeysAreCheckedTogether) {
+  // Issue 19: min_depth_m above max_depth_m was accepted and failed later as an internal error.
+  auto e = ConfigErrorOf("frontend:\n  stereo:\n    min_depth_m: 60\n");
+  ASSERT_TRUE(e);
+  EXPECT_STREQ(e->what(),
+               "my.yaml:key frontend.stereo.min_depth_m: value 60 must be less than "
+               "frontend.stereo.max_depth_m (50)");
+  e = ConfigErrorOf("loop: {geometry: {min_depth_m: 5, max_depth_m: 5}}");
+  ASSERT_TRUE(e);
+  EXPECT_NE(e->reason().find("less than loop.geometry.max_depth_m (5)"), std::string::npos);
+  e = ConfigErrorOf("frontend: {orb: {min_fast: 30}}");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->reason(), "value 30 must be at most frontend.orb.ini_fast (20)");
+  // Both moved together is fine, and equal is fine where the bound is not strict.
+  const FurrowConfig c = ParseConfig(
+      "frontend: {stereo: {min_depth_m: 60, max_depth_m: 80}, orb: {min_fast: 20}}", "x");
+  EXPECT_EQ(c.frontend.stereo.min_depth_m, 60.0);
+  EXPECT_EQ(c.frontend.orb.min_fast, 20);
+}
+
+TEST(ParseConfig, CountsAreCappedAndConfidencesOpen) {
+  // Issue 19: a refine_rounds of 2^31-1 ran without end; a confidence of 1 was an OpenCV
+  // assertion.
+  auto e = ConfigErrorOf("frontend: {tracking: {refine_rounds: 2147483647}}");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->reason(), "value 2147483647 is out of range (allowed: [1, 100])");
+  for (const char* key : {"frontend.tracking.ransac_confidence", "loop.geometry.ransac_confidence",
+                          "loop.geometry.f_confidence"}) {
+    for (const char* v : {"1", "0"}) {
+      e = ConfigErrorOf(FlowMapping(key, v));
+      ASSERT_TRUE(e) << key;
+      EXPECT_EQ(e->reason(), "value " + std::string(v) + " is out of range (allowed: (0, 1))");
+    }
+  }
+  for (const KeyDoc& k : AllKeys()) {
+    if (k.type == "int") {
+      EXPECT_NE(k.range.find(']'), std::string::npos) << k.key << " uncapped";
+    }
+  }
+}
+
+TEST(ParseConfig, AnIntegerWithALeadingZeroIsAnError) {
+  const auto e = ConfigErrorOf("frontend: {orb: {features: 010}}");
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->reason(),
+            "integer 010 has a leading zero (decimal in YAML 1.2, octal in 1.1): write 10");
+  EXPECT_EQ(ConfigErrorOf("frontend: {orb: {features: -00}}")->reason().substr(0, 30),
+            "integer -00 has a leading zero");
+  EXPECT_EQ(ParseConfig("frontend: {orb: {features: 100}}", "x").frontend.orb.features, 100);
+  EXPECT_EQ(ParseConfig("frontend: {tracking: {octave_tolerance: 0}}", "x")
+                .frontend.tracking.octave_tolerance,
+            0);
+}
+
 TEST(ParseConfig, WrongTypeIsAnErrorNamingTheKey) {
   for (const std::string value :
        {"abc", "\"0.5\"", "'0.5'", "[1, 2]", "{a: 1}", "true", "", "~", "0.5 s", "1,5"}) {

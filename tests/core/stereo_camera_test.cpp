@@ -180,6 +180,35 @@ TEST(StereoCamera, ValidateRejectsBadImageSize) {
   EXPECT_NE(StereoCamera().Validate(), "");  // all zeros by default
 }
 
+TEST(StereoCamera, ValidateRejectsAnImplausibleCalibration) {
+  // Values that parse and are positive, but that no real rig has (issue 19: fx 1e12 or a
+  // nanometre baseline made `furrow run` work for minutes on nothing).
+  const auto why = [](void (*edit)(StereoCamera*)) {
+    StereoCamera cam = Kitti();
+    edit(&cam);
+    return cam.Validate();
+  };
+  EXPECT_NE(why([](StereoCamera* c) { c->fx = 1e12; }).find("field of view"), std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->fx = c->fy = 1.0; }).find("field of view"),
+            std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->fy = 100.0 * c->fx; }).find("differ"), std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->cx = 1e6; }).find("principal point"), std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->cy = -1e4; }).find("principal point"), std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->baseline_m = 1e-9; }).find("baseline 1e-09 m"),
+            std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->baseline_m = 1e4; }).find("baseline"), std::string::npos);
+  EXPECT_NE(why([](StereoCamera* c) { c->width = 1000000; }).find("image size"), std::string::npos);
+  // The limits themselves are plausible: a 170 deg fisheye-like pinhole, a 2 deg telephoto, a
+  // 5 mm and a 50 m baseline.
+  EXPECT_EQ(
+      why([](StereoCamera* c) { c->fx = c->fy = 0.5 * c->width / std::tan(85.0 * M_PI / 180); }),
+      "");
+  EXPECT_EQ(why([](StereoCamera* c) { c->fx = c->fy = 0.5 * c->width / std::tan(M_PI / 180); }),
+            "");
+  EXPECT_EQ(why([](StereoCamera* c) { c->baseline_m = 0.005; }), "");
+  EXPECT_EQ(why([](StereoCamera* c) { c->baseline_m = 50.0; }), "");
+}
+
 TEST(StereoCamera, InImage) {
   const StereoCamera cam = Anisotropic();
   EXPECT_TRUE(cam.InImage(Eigen::Vector2d(0.0, 0.0)));

@@ -241,6 +241,11 @@ int RunVerify(const VerifyArgs& args) {
   const std::unique_ptr<datasets::Dataset> dataset = Open(args.common, c);
   const std::size_t iq = CheckedFrame(args.query, "--query", *dataset);
   const std::size_t im = CheckedFrame(args.match, "--match", *dataset);
+  if (iq == im) {
+    throw InputError(
+        "--match", "",
+        "is the query frame (" + std::to_string(iq) + "): a loop needs two different frames");
+  }
   const frontend::StereoFeatures fq =
       slam::FrameFeatures(dataset->Frame(iq), dataset->Camera(), c.frontend);
   const frontend::StereoFeatures fm =

@@ -21,6 +21,7 @@
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
 #include "furrow/core/progress.hpp"
+#include "furrow/core/staged_output.hpp"
 #include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/dataset.hpp"
 #include "furrow/datasets/simulated_log.hpp"
@@ -174,12 +175,26 @@ Trajectory EveryFrame(const slam::Pipeline& pipeline, const Trajectory& with_pos
   return out;
 }
 
-void WriteOutputs(const std::string& dir, const slam::Pipeline& pipeline,
+/// Every file `furrow run` may write into its output folder.
+const std::vector<std::string>& RunOutputNames() {
+  static const std::vector<std::string> names = {"trajectory_odometry.txt",
+                                                 "trajectory_loops.txt",
+                                                 "trajectory_odometry.kitti",
+                                                 "trajectory_loops.kitti",
+                                                 "ground_truth.txt",
+                                                 "keyframes.csv",
+                                                 "loops.csv",
+                                                 "graph.g2o",
+                                                 "run.yaml",
+                                                 "report.html",
+                                                 "metrics.json"};
+  return names;
+}
+
+/// Writes the outputs into the staging folder and moves them into place (staged_output.hpp).
+void WriteOutputs(StagedOutput* staged, const slam::Pipeline& pipeline,
                   const report::RunInfo& info) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw EnvironmentError("cannot create output folder " + dir + ": " + ec.message());
-  const fs::path out(dir);
+  const fs::path out = staged->Path();
   datasets::WriteTrajectory(out / "trajectory_odometry.txt", pipeline.OdometryTrajectory(),
                             datasets::TrajectoryFormat::kTum);
   datasets::WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(),
@@ -203,6 +218,7 @@ void WriteOutputs(const std::string& dir, const slam::Pipeline& pipeline,
   WriteFileAtomic(out / "run.yaml", report::RunYaml(info));
   WriteFileAtomic(out / "report.html", report::ReportHtml(pipeline, info));
   WriteFileAtomic(out / "metrics.json", report::MetricsJson(pipeline, info));
+  staged->Commit();
 }
 
 /// The run's targets; returns the exit code (0, or 3 with one line on stderr).
@@ -286,11 +302,14 @@ Outcome Execute(const RunArgs& args, Prepared& p) {
   {
     ProgressLine progress("run: frame", "frames");
     for (std::size_t i = 0; i < p.dataset->Size(); ++i) {
+      InterruptGuard::ThrowIfInterrupted();
       StereoFrame frame;
       bool readable = true;
       const Stopwatch read;
       try {
         frame = p.dataset->Frame(i);
+      } catch (const datasets::ImageSizeMismatch&) {
+        throw;  // the calibration is not the images': every frame would be a gap
       } catch (const InputError& e) {
         if (args.strict) throw;
         readable = false;
@@ -358,12 +377,28 @@ void PrintSummary(const slam::Pipeline& pipeline, const report::RunInfo& info,
               (fs::path(out) / "metrics.json").c_str(), (fs::path(out) / "report.html").c_str());
 }
 
+/// A run in which no frame was tracked has no result: bad input (a calibration that is not the
+/// images', images without texture), said with the frontend's reason for the first frame.
+void RequireTrackedFrame(const std::string& log, const slam::Pipeline& pipeline) {
+  std::string why = "the log has no frames";
+  for (const slam::FrameRecord& f : pipeline.frames()) {
+    if (f.T_w_c_odometry) return;
+    if (why == "the log has no frames") {
+      why = "frame " + std::to_string(f.index) + ": " + (f.gap ? "unreadable" : f.reason);
+    }
+  }
+  throw InputError(log, "", "no frame could be tracked (" + why + ")");
+}
+
 int RunCommand(const RunArgs& args) {
+  const InterruptGuard interrupts;
+  StagedOutput staged(args.out, RunOutputNames());
   Prepared p = Prepare(args);
   for (const std::string& w : p.info.warnings)
     std::cerr << "run: warning: " << w << "\n";
   Outcome o = Execute(args, p);
-  WriteOutputs(args.out, *o.pipeline, o.info);
+  RequireTrackedFrame(args.log, *o.pipeline);
+  WriteOutputs(&staged, *o.pipeline, o.info);
   PrintSummary(*o.pipeline, o.info, args.out);
   return CheckTargets(args, *o.pipeline, o.info);
 }
@@ -398,6 +433,8 @@ DemoLog FindDemoLog(const DemoArgs& args, const sim::Simulator& simulator) {
 }
 
 int DemoCommand(const DemoArgs& args) {
+  const InterruptGuard interrupts;
+  StagedOutput staged(args.out, RunOutputNames());
   sim::SimConfig sim_config;
   sim_config.seed = args.seed;
   sim_config.scale = args.scale;
@@ -428,7 +465,10 @@ int DemoCommand(const DemoArgs& args) {
       ProgressLine progress("run: frame", "frames");
       datasets::WriteSimulatedLog(
           simulator, run.log, /*force=*/true,
-          [&](const sim::SimFrame& f) { o.pipeline->Feed(f.stereo); },
+          [&](const sim::SimFrame& f) {
+            InterruptGuard::ThrowIfInterrupted();
+            o.pipeline->Feed(f.stereo);
+          },
           [&](std::size_t done) { ShowProgress(&progress, done, simulator.size(), *o.pipeline); });
     }
     WriteFileAtomic(log.dir / "complete.yaml", datasets::WorldYaml(simulator));
@@ -438,7 +478,7 @@ int DemoCommand(const DemoArgs& args) {
     o.info = std::move(p.info);
     Conclude(p, watch, &o);
   }
-  WriteOutputs(run.out, *o.pipeline, o.info);
+  WriteOutputs(&staged, *o.pipeline, o.info);
   const slam::Pipeline& pipeline = *o.pipeline;
   std::printf("\nfurrow demo: the default field, %.0f s of stereo at %gx scale (%dx%d)\n",
               o.info.data_s, args.scale, simulator.Camera().width, simulator.Camera().height);

@@ -19,6 +19,7 @@
 #include "commands/commands.hpp"
 #include "furrow/core/errors.hpp"
 #include "furrow/core/progress.hpp"
+#include "furrow/core/staged_output.hpp"
 #include "furrow/core/stopwatch.hpp"
 #include "furrow/datasets/simulated_log.hpp"
 #include "furrow/sim/simulator.hpp"
@@ -103,8 +104,20 @@ int Run(const SimulateArgs& args) {
   const Stopwatch watch;
   {
     ProgressLine progress("simulate: frame", "stereo pairs");
-    datasets::WriteSimulatedLog(simulator, args.out, args.force, {},
-                                [&](std::size_t done) { progress.Update(done, simulator.size()); });
+    const InterruptGuard interrupts;
+    std::size_t progress_done = 0;
+    try {
+      datasets::WriteSimulatedLog(simulator, args.out, args.force, {}, [&](std::size_t done) {
+        progress_done = done;
+        InterruptGuard::ThrowIfInterrupted();
+        progress.Update(done, simulator.size());
+      });
+    } catch (const Interrupted& e) {
+      // The log is incomplete: later commands refuse it (no times.txt yet), and this says why.
+      throw Interrupted(e.signal(), "the log in " + args.out + " is incomplete (" +
+                                        std::to_string(progress_done) + " of " +
+                                        std::to_string(simulator.size()) + " pairs written)");
+    }
   }
   const double seconds = std::max(1e-9, watch.ElapsedS());
   const sim::RevisitStats revisits = sim::CountRevisits(simulator.GroundTruth());

@@ -30,6 +30,7 @@ struct Range {
   static Range Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
   static Range AtLeast(double lo) { return {lo, std::numeric_limits<double>::infinity()}; }
   static Range Closed(double lo, double hi) { return {lo, hi}; }
+  static Range Open(double lo, double hi) { return {lo, hi, true, true}; }
   bool Contains(double v) const;
   /// "any", "> 0", ">= 1", "< 5", "[0, 1]", "(0, 1]".
   std::string ToString() const;

@@ -18,8 +18,16 @@ struct StereoCamera {
   int width = 0;            ///< image width, pixels
   int height = 0;           ///< image height, pixels
 
-  /// Empty string when valid, else the reason (non-positive focal, baseline or size, NaN...).
+  /// Empty string when valid, else the reason (non-positive focal, baseline or size, NaN...,
+  /// or an implausible calibration: see Plausibility()).
   std::string Validate() const;
+  /// Empty string when the calibration is one a real rig could have: at most kMaxImageSidePx a
+  /// side, a horizontal field of view of kMinFovDeg..kMaxFovDeg, fy/fx within kMaxAspect, the
+  /// principal point at most half an image outside it, a baseline of kMinBaselineM..kMaxBaselineM.
+  std::string Plausibility() const;
+  static constexpr int kMaxImageSidePx = 20000;
+  static constexpr double kMinFovDeg = 1.0, kMaxFovDeg = 175.0, kMaxAspect = 5.0;
+  static constexpr double kMinBaselineM = 1e-3, kMaxBaselineM = 100.0;
   /// fx * baseline, pixel-metres.
   double Bf() const { return fx * baseline_m; }
   /// Pixel of a point in the left camera frame; nullopt when Z <= 0.

@@ -68,6 +68,13 @@ struct DatasetOptions {
   BagTopics bag;
 };
 
+/// An image whose size is not the calibration's: the calibration does not belong to the images,
+/// so every frame would fail. Callers that treat unreadable frames as gaps stop on this one.
+class ImageSizeMismatch : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 class Dataset : public FrameSource {
  public:
   /// "furrow-log", "kitti", "kitti-raw", "euroc" or "rosbag".

@@ -1,0 +1,3 @@
+frontend:
+  stereo:
+    min_depth_m: 60
