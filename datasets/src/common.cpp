@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/core/image_bytes.hpp"
 #include "furrow/datasets/dataset.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 
@@ -20,10 +22,27 @@ bool IsImageName(const fs::path& p) {
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".pgm";
 }
 
+constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{1} << 30;
+
 cv::Mat ReadGray(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "image file does not exist");
-  cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
+  // Read here and checked before decoding: a damaged PNG or JPEG is one line of ours, never
+  // libpng's or libjpeg's own lines on stderr (core/image_bytes.hpp).
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) throw InputError(path, "", "cannot read the image: " + ec.message());
+  if (size > kMaxImageFileBytes) {
+    throw InputError(path, "", "image file of " + std::to_string(size) + " bytes is too large");
+  }
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(size))) {
+    throw InputError(path, "", "cannot read the image");
+  }
+  if (bytes.empty()) throw InputError(path, "", "unreadable or empty image (0 bytes)");
+  const std::string defect = EncodedImageDefect(bytes.data(), bytes.size());
+  if (!defect.empty()) throw InputError(path, "", defect);
+  cv::Mat image = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
   if (image.empty()) throw InputError(path, "", "unreadable or empty image");
   return image;
 }

@@ -57,6 +57,13 @@ furrow_cli_test(run_config_depth_order 2 ARGS run ${LOOPS_TINY} -o ${RUN_OUT}/de
   --config ${CMAKE_CURRENT_SOURCE_DIR}/run_depth_order.yaml
   ERR "min_depth_m: value 60 must be less than frontend.stereo.max_depth_m \\(50\\)" ERR_LINES 1
   CLEAN ${RUN_OUT}/depth_order NO_PATH ${RUN_OUT}/depth_order)
+# A truncated PNG: one line of furrow's (libpng printed two of its own before), for
+# `dataset info --check` an error, for `furrow run` a gap.
+furrow_cli_test(dataset_check_truncated_png 2 ARGS dataset info ${RUN_BAD}_TRUNC --check
+  ERR "left/000003.png: truncated PNG: chunk IDAT at byte [0-9]+ needs [0-9]+ bytes" ERR_LINES 1)
+furrow_cli_test(run_truncated_png_gap 0 ARGS run ${RUN_BAD}_TRUNC -o ${RUN_OUT}/trunc --no-loops
+  ERR "warning: frame 3: .*left/000003.png: truncated PNG.*treated as a gap" ERR_LINES 1
+  CLEAN ${RUN_OUT}/trunc)
 # An output name taken by a folder: refused before any work, the folder untouched.
 add_test(NAME cli.run_make_blocked_output
          COMMAND ${CMAKE_COMMAND} -E make_directory ${RUN_OUT}/blocked/metrics.json)
@@ -101,7 +108,8 @@ furrow_cli_test(demo_help 0 ARGS demo --help OUT "--cache.*--vocab")
 foreach(t run_gt_no_overlap run_config_depth_order run_output_blocked run_stale_output_removed)
   set_property(TEST cli.${t} APPEND PROPERTY FIXTURES_REQUIRED loops_tiny)
 endforeach()
-foreach(t run_gt_no_overlap run_implausible_fx run_implausible_baseline run_width_mismatch)
+foreach(t run_gt_no_overlap run_implausible_fx run_implausible_baseline run_width_mismatch
+          dataset_check_truncated_png run_truncated_png_gap)
   set_property(TEST cli.${t} APPEND PROPERTY FIXTURES_REQUIRED "loops_tiny;run_broken")
 endforeach()
 foreach(t run_no_output run_missing_vocab run_bad_config_key run_bad_align run_bad_max_ate
