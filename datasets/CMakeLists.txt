@@ -21,8 +21,9 @@ furrow_library(furrow_datasets
 # ROS1 bags (src/bag/): read with rosbag_storage when cmake/FurrowRosbag.cmake found it; without
 # it every bag function says how to enable the feature.
 if(FURROW_HAVE_ROSBAG)
-  target_sources(furrow_datasets PRIVATE src/bag/bag_stream.cpp src/bag/rosbag.cpp
-                                         src/bag/bag_dataset.cpp)
+  target_sources(furrow_datasets PRIVATE src/bag/bag_format.cpp src/bag/bag_check.cpp
+                                         src/bag/bag_stream.cpp src/bag/bag_messages.cpp
+                                         src/bag/rosbag.cpp src/bag/bag_dataset.cpp)
   target_link_libraries(furrow_datasets PRIVATE furrow_rosbag_deps)
 else()
   target_sources(furrow_datasets PRIVATE src/bag/rosbag_off.cpp)

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <opencv2/imgproc.hpp>
 
 #include "dataset_fixtures.hpp"
@@ -274,13 +275,18 @@ TEST(Bag, ATruncatedBagIsReadUpToTheDamageWithAWarning) {
   const BagInfo info = ReadBagInfo(dir / "cut.bag");
   EXPECT_FALSE(info.indexed);
   EXPECT_FALSE(info.warnings.empty());
-  // Cut inside the first chunk: nothing left to read.
-  fs::resize_file(dir / "cut.bag", 200);
+  // Cut inside the first chunk (the bag header record takes the first 4117 bytes): nothing left
+  // to read.
+  fs::resize_file(dir / "cut.bag", 4300);
   EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir / "cut.bag", Topics(false)); }),
                        {"cut.bag", "topic /cam0/image_raw", "not in the bag"}));
+  // Cut inside the bag header: not a bag at all.
+  fs::resize_file(dir / "cut.bag", 200);
+  EXPECT_TRUE(Contains(InputErrorOf([&] { OpenDataset(dir / "cut.bag", Topics(false)); }),
+                       {"cut.bag:byte 13: the file ends inside the bag header"}));
 }
 
-TEST(Bag, ADamagedChunkWithTheIndexIntactEndsTheReadWithAWarning) {
+TEST(Bag, ADamagedChunkWithTheIndexIntactIsAnInputErrorNamingItsByte) {
   TempDir dir;
   TestBag b = SmallBag(30);
   b.chunk_bytes = 8 * 1024;
@@ -291,15 +297,14 @@ TEST(Bag, ADamagedChunkWithTheIndexIntactEndsTheReadWithAWarning) {
     const std::string junk(64, '\x5a');
     f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
   }
-  const auto d = OpenDataset(dir / "damaged.bag", Topics());
-  EXPECT_LT(d->Size(), 30u);
-  EXPECT_GT(d->Size(), 5u);
-  bool warned = false;
-  for (const std::string& w : d->Warnings())
-    warned = warned || w.find("damaged data after record time") != std::string::npos;
-  EXPECT_TRUE(warned);
-  for (std::size_t i = 0; i < d->Size(); ++i)
-    EXPECT_EQ(d->Frame(i).left.size(), cv::Size(64, 48));  // the frames before the damage
+  // rosbag_storage would read the chunk (and may crash on it): the check before refuses the bag.
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { OpenDataset(dir / "damaged.bag", Topics()); },
+           [&] { ReadBagInfo(dir / "damaged.bag"); },
+           [&] { ReadPoseTopic(dir / "damaged.bag", "/ground_truth/pose", 0); }}) {
+    EXPECT_TRUE(
+        Contains(InputErrorOf(read), {"damaged.bag:byte ", ": chunk: lz4 data do not decompress"}));
+  }
 }
 
 TEST(Bag, NavSatFixBecomesEastNorthUp) {

@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "../common.hpp"
+#include "bag_format.hpp"
 #include "bag_stream.hpp"
 #include "furrow/datasets/rosbag.hpp"
 #include "pose_topic.hpp"
@@ -90,7 +91,7 @@ cv::Mat GrayOf(const sensor_msgs::Image& msg, const std::string& path, const std
     channels = 2, code = cv::COLOR_YUV2GRAY_YUY2;
   } else {
     throw InputError(path, where,
-                     "image encoding '" + e +
+                     "image encoding '" + bag::Printable(e) +
                          "' is not supported (mono8, bgr8, rgb8, bgra8, rgba8, bayer_*8, yuv422)");
   }
   const std::size_t row = static_cast<std::size_t>(msg.width) * static_cast<std::size_t>(channels);
@@ -116,9 +117,14 @@ cv::Mat DecodeImage(const bag::Message& m, const std::string& path, const std::s
   if (*m.type == kCompressed) {
     const auto msg = bag::Decode<sensor_msgs::CompressedImage>(m, path);
     cv::Mat gray;
-    if (!msg.data.empty()) gray = cv::imdecode(msg.data, cv::IMREAD_GRAYSCALE);
+    try {
+      if (!msg.data.empty()) gray = cv::imdecode(msg.data, cv::IMREAD_GRAYSCALE);
+    } catch (const cv::Exception&) {  // e.g. a damaged header declaring a huge image
+      gray = cv::Mat();
+    }
     if (gray.empty()) {
-      throw InputError(path, where, "compressed image ('" + msg.format + "') does not decode");
+      throw InputError(path, where,
+                       "compressed image ('" + bag::Printable(msg.format) + "') does not decode");
     }
     return gray;
   }
@@ -175,10 +181,11 @@ struct Pair {
 
 class BagDataset final : public Dataset {
  public:
-  BagDataset(std::string path, BagTopics topics, std::vector<Pair> pairs, detail::StereoSetup setup,
-             std::optional<Trajectory> ground_truth, bool positions_only,
+  BagDataset(std::shared_ptr<const bag::Layout> layout, BagTopics topics, std::vector<Pair> pairs,
+             detail::StereoSetup setup, std::optional<Trajectory> ground_truth, bool positions_only,
              std::vector<std::string> warnings)
-      : path_(std::move(path)),
+      : layout_(std::move(layout)),
+        path_(layout_->path),
         topics_(std::move(topics)),
         pairs_(std::move(pairs)),
         setup_(std::move(setup)),
@@ -204,7 +211,7 @@ class BagDataset final : public Dataset {
     const Pair& pair = At(i);
     if (!stream_ || i < next_) {
       stream_ = std::make_unique<bag::MessageStream>(
-          path_, std::vector<std::string>{topics_.left, topics_.right});
+          layout_, std::vector<std::string>{topics_.left, topics_.right});
       pending_[0].clear();
       pending_[1].clear();
     }
@@ -285,6 +292,7 @@ class BagDataset final : public Dataset {
     return gray;
   }
 
+  std::shared_ptr<const bag::Layout> layout_;  ///< checked once, read again by Frame()
   std::string path_;
   BagTopics topics_;
   std::vector<Pair> pairs_;
@@ -358,8 +366,8 @@ void RequireTopic(const std::string& path, const Connections& connections, const
 
 std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& options) {
   BagTopics topics = options.bag;
-  bool indexed = true;
-  const Connections connections = bag::Connections(path, &indexed);
+  const auto layout = bag::CheckBag(path);
+  const Connections connections = bag::Connections(layout);
   if (topics.left.empty() || topics.right.empty()) {
     throw InputError(path, "",
                      "a bag needs --left and --right image topics (image topics here: " +
@@ -416,7 +424,7 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
   }
   std::vector<std::int64_t> left, right;
   std::optional<sensor_msgs::CameraInfo> left_info, right_info;
-  bag::MessageStream stream(path, wanted);
+  bag::MessageStream stream(layout, wanted);
   bag::Message m;
   while (stream.Next(&m)) {
     const std::string& topic = *m.topic;
@@ -512,7 +520,7 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
     ground_truth = detail::LoadGroundTruth(options.ground_truth, setup.T_c0_crect(), stamps,
                                            options.config.gt_max_dt_s, &warnings);
   }
-  return std::make_unique<BagDataset>(path, std::move(topics), std::move(pairs), std::move(setup),
+  return std::make_unique<BagDataset>(layout, std::move(topics), std::move(pairs), std::move(setup),
                                       std::move(ground_truth), positions_only, std::move(warnings));
 }
 

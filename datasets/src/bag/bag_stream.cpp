@@ -1,89 +1,28 @@
-// MessageStream: rosbag::View when the index is usable, else a sequential chunk scan.
-// Bag format 2.0 (the rosbag wiki's "Bags/Format/2.0"): after the magic line, records of
-// <u32 header_len><header: fields u32 len + "name=value"><u32 data_len><data>. Chunk records
-// (op 0x05, fields compression and size) hold connection records (op 0x07) and message data
-// records (op 0x02, fields conn and time); the index (connections, chunk infos) is written at
-// the end of the file on close, so a cut file has none.
+// MessageStream: rosbag::View when the checked bag has a usable index, else a scan of its
+// complete chunks in file order (bag_check.hpp found them; bag_format.hpp reads their records).
 #include "bag_stream.hpp"
 
-#include <bzlib.h>
-#include <roslz4/lz4s.h>
-
+#include <console_bridge/console.h>
 #include <rosbag/bag.h>
 #include <rosbag/exceptions.h>
 #include <rosbag/query.h>
 #include <rosbag/view.h>
+
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
 
+#include "bag_format.hpp"
+
 namespace furrow::datasets::bag {
 namespace {
 
-constexpr char kMagic[] = "#ROSBAG V2.0\n";
-constexpr std::size_t kMagicLength = sizeof(kMagic) - 1;
-constexpr std::uint8_t kOpMessage = 0x02, kOpChunk = 0x05, kOpConnection = 0x07;
-/// Larger header or chunk sizes than this are damage, not data.
-constexpr std::uint64_t kMaxHeaderBytes = 1u << 24, kMaxChunkBytes = 1ull << 32;
-
-void RequireBagFile(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError(path, "",
-                     std::filesystem::exists(path, ec) ? "not a regular file" : "no such file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string head(kMagicLength, '\0');
-  in.read(head.data(), static_cast<std::streamsize>(kMagicLength));
-  if (!in || head.rfind("#ROSBAG V", 0) != 0) {
-    throw InputError(path, "", "not a ROS bag (it does not start with \"#ROSBAG V\")");
-  }
-  if (head != kMagic) {
-    throw InputError(path, "", "bag format " + head.substr(9, 3) + " is not supported (only 2.0)");
-  }
-}
-
-std::uint32_t ReadU32(const char* p) {
-  std::uint32_t v = 0;
-  std::memcpy(&v, p, sizeof(v));  // bags are little-endian, like every host furrow runs on
-  return v;
-}
-
-/// The fields of a record header; false when they do not fill it exactly.
-bool ParseFields(const char* p, std::size_t n, std::map<std::string, std::string>* fields) {
-  fields->clear();
-  std::size_t at = 0;
-  while (at < n) {
-    if (n - at < 4) return false;
-    const std::uint32_t len = ReadU32(p + at);
-    at += 4;
-    if (len > n - at) return false;
-    const char* f = p + at;
-    const char* eq = static_cast<const char*>(std::memchr(f, '=', len));
-    if (eq == nullptr) return false;
-    (*fields)[std::string(f, eq)] = std::string(eq + 1, f + len);
-    at += len;
-  }
-  return true;
-}
-
-std::uint32_t FieldU32(const std::map<std::string, std::string>& fields, const char* name) {
-  const auto it = fields.find(name);
-  return it == fields.end() || it->second.size() < 4 ? 0 : ReadU32(it->second.data());
-}
-
-int FieldOp(const std::map<std::string, std::string>& fields) {
-  const auto it = fields.find("op");
-  return it == fields.end() || it->second.size() != 1 ? -1
-                                                      : static_cast<std::uint8_t>(it->second[0]);
-}
-
-std::string Offset(std::uintmax_t at) {
-  return "byte " + std::to_string(at);
+/// rosbag_storage and the ROS headers log through console_bridge to stderr; furrow reports one
+/// line itself.
+void SilenceRosLogging() {
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
 }
 
 }  // namespace
@@ -109,7 +48,8 @@ class IndexedImpl : public MessageStream::Impl {
  public:
   IndexedImpl(const std::string& file, const std::vector<std::string>& topics) {
     path = file;
-    bag_.open(file, rosbag::bagmode::Read);  // throws on a missing or damaged index
+    SilenceRosLogging();
+    bag_.open(file, rosbag::bagmode::Read);
     view_ = topics.empty() ? std::make_unique<rosbag::View>(bag_)
                            : std::make_unique<rosbag::View>(bag_, rosbag::TopicQuery(topics));
     it_ = view_->begin();
@@ -157,16 +97,14 @@ class IndexedImpl : public MessageStream::Impl {
   double last_s_ = 0.0;
 };
 
-/// Without the index: chunk after chunk in file order, up to the first incomplete record.
+/// Without the index: the checked complete chunks in file order.
 class ScanImpl : public MessageStream::Impl {
  public:
-  ScanImpl(const std::string& file, const std::vector<std::string>& topics)
-      : in_(file, std::ios::binary), topics_(topics.begin(), topics.end()) {
-    path = file;
-    std::error_code ec;
-    size_ = std::filesystem::file_size(file, ec);
-    in_.seekg(static_cast<std::streamoff>(kMagicLength));
-    at_ = kMagicLength;
+  ScanImpl(std::shared_ptr<const Layout> layout, const std::vector<std::string>& topics)
+      : layout_(std::move(layout)),
+        in_(layout_->path, std::ios::binary),
+        topics_(topics.begin(), topics.end()) {
+    path = layout_->path;
   }
   bool indexed() const override { return false; }
 
@@ -176,12 +114,14 @@ class ScanImpl : public MessageStream::Impl {
         if (InnerRecord(out)) return true;
         continue;
       }
-      if (!NextChunk()) done_ = true;
+      if (next_ == layout_->chunks.size()) {
+        done_ = true;
+      } else {
+        Load(layout_->chunks[next_++]);
+      }
     }
     return false;
   }
-
-  std::size_t chunks() const { return chunks_; }
 
  private:
   struct Connection {
@@ -189,173 +129,102 @@ class ScanImpl : public MessageStream::Impl {
     bool wanted = false;
   };
 
-  void Damage(const std::string& what) {
-    warnings.push_back(what + "; read " + std::to_string(chunks_) + " complete chunk(s) before it");
+  [[noreturn]] void Changed(std::uint64_t at) const {
+    throw InputError(path, "byte " + std::to_string(at), "the file changed while it was read");
   }
 
-  /// Reads the next top-level record; loads it when it is a chunk. False at the end or damage.
-  bool NextChunk() {
-    for (;;) {
-      if (at_ == size_) {  // the end at a record boundary, but the index is missing
-        Damage("the file ends at " + Offset(at_) + " where its index should follow");
-        return false;
-      }
-      const std::uintmax_t start = at_;
-      char len4[4];
-      if (size_ - at_ < 4 || !in_.read(len4, 4)) {
-        Damage("truncated record at " + Offset(start));
-        return false;
-      }
-      const std::uint32_t header_len = ReadU32(len4);
-      if (header_len > kMaxHeaderBytes || header_len > size_ - at_ - 4) {
-        Damage("truncated or corrupt record header at " + Offset(start));
-        return false;
-      }
-      header_.resize(header_len);
-      in_.read(header_.data(), header_len);
-      char data4[4];
-      if (!in_ || size_ - at_ - 4 - header_len < 4 || !in_.read(data4, 4)) {
-        Damage("truncated record at " + Offset(start));
-        return false;
-      }
-      const std::uint32_t data_len = ReadU32(data4);
-      at_ += 8 + static_cast<std::uintmax_t>(header_len);
-      if (!ParseFields(header_.data(), header_.size(), &fields_)) {
-        Damage("corrupt record header at " + Offset(start));
-        return false;
-      }
-      if (data_len > size_ - at_) {
-        Damage("truncated record at " + Offset(start) + " (" + std::to_string(data_len) +
-               " bytes of data, " + std::to_string(size_ - at_) + " left in the file)");
-        return false;
-      }
-      const int op = FieldOp(fields_);
-      if (op != kOpChunk) {  // bag header, index data, the end's connections and chunk infos
-        in_.seekg(data_len, std::ios::cur);
-        at_ += data_len;
-        continue;
-      }
-      if (data_len == 0) {
-        Damage("an unfinished chunk at " + Offset(start) + " (the recording was not closed)");
-        return false;
-      }
-      raw_.resize(data_len);
-      if (!in_.read(raw_.data(), data_len)) {
-        Damage("unreadable chunk at " + Offset(start));
-        return false;
-      }
-      at_ += data_len;
-      return Decompress(start);
+  void Load(const Chunk& c) {
+    raw_.resize(c.data_len);
+    in_.seekg(static_cast<std::streamoff>(c.data_at));
+    std::string why;
+    if (!in_.read(raw_.data(), static_cast<std::streamsize>(raw_.size())) ||
+        !DecompressChunk(c.compression, raw_.data(), raw_.size(), c.size, &chunk_, &why)) {
+      Changed(c.pos);
     }
-  }
-
-  bool Decompress(std::uintmax_t start) {
-    const std::string compression = fields_.count("compression") ? fields_["compression"] : "";
-    const std::uint32_t size = FieldU32(fields_, "size");
-    if (size > kMaxChunkBytes) {
-      Damage("corrupt chunk header at " + Offset(start));
-      return false;
-    }
-    chunk_.resize(size);
     pos_ = 0;
-    bool ok = false;
-    if (compression == "none") {
-      ok = raw_.size() == size;
-      if (ok) std::memcpy(chunk_.data(), raw_.data(), size);
-    } else if (compression == "lz4") {
-      unsigned int out_size = size;
-      ok = roslz4_buffToBuffDecompress(raw_.data(), static_cast<unsigned int>(raw_.size()),
-                                       chunk_.data(), &out_size) == ROSLZ4_OK &&
-           out_size == size;
-    } else if (compression == "bz2") {
-      unsigned int out_size = size;
-      ok = BZ2_bzBuffToBuffDecompress(chunk_.data(), &out_size, raw_.data(),
-                                      static_cast<unsigned int>(raw_.size()), 0, 0) == BZ_OK &&
-           out_size == size;
-    } else {
-      Damage("chunk at " + Offset(start) + " has unknown compression '" + compression + "'");
-      chunk_.clear();
-      return false;
-    }
-    if (!ok) {
-      Damage("chunk at " + Offset(start) + " does not decompress (" + compression + ")");
-      chunk_.clear();
-      return false;
-    }
-    ++chunks_;
-    return true;
+    chunk_at_ = c.pos;
   }
 
   /// Parses the record at pos_ in the chunk; true when it is a wanted message.
   bool InnerRecord(Message* out) {
-    const std::size_t n = chunk_.size();
-    const auto fail = [&] {
-      Damage("corrupt record inside a chunk");
-      chunk_.clear();
-      pos_ = 0;
-      done_ = true;
-      return false;
-    };
-    if (n - pos_ < 4) return fail();
-    const std::uint32_t header_len = ReadU32(chunk_.data() + pos_);
-    if (header_len > n - pos_ - 4 || n - pos_ - 4 - header_len < 4) return fail();
-    const char* header = chunk_.data() + pos_ + 4;
-    const std::uint32_t data_len = ReadU32(header + header_len);
-    const std::size_t data_at = pos_ + 8 + header_len;
-    if (data_len > n - data_at) return fail();
-    pos_ = data_at + data_len;
-    if (!ParseFields(header, header_len, &fields_)) return fail();
-    const int op = FieldOp(fields_);
-    const std::uint32_t conn = FieldU32(fields_, "conn");
+    RecordView r;
+    std::string why;
+    if (!RecordAt(chunk_.data(), chunk_.size(), pos_, &r, &why) ||
+        !fields_.Parse(chunk_.data() + r.header_at, r.header_len)) {
+      Changed(chunk_at_);
+    }
+    pos_ = r.end;
+    const int op = fields_.Op();
+    const std::string_view* conn_field = fields_.Find("conn");
+    if (conn_field == nullptr || conn_field->size() != 4) Changed(chunk_at_);
+    const std::uint32_t conn = ReadU32(conn_field->data());
     if (op == kOpConnection) {
-      std::map<std::string, std::string> c;
-      if (!ParseFields(chunk_.data() + data_at, data_len, &c)) return fail();
+      const std::string_view* topic = fields_.Find("topic");
+      Fields c;
+      if (topic == nullptr || !c.Parse(chunk_.data() + r.data_at, r.data_len)) Changed(chunk_at_);
+      const auto text = [&](const char* name) {
+        const std::string_view* v = c.Find(name);
+        return v == nullptr ? std::string() : std::string(*v);
+      };
       Connection& k = connections_[conn];
-      k.topic = fields_.count("topic") ? fields_["topic"] : c["topic"];
-      k.type = c["type"];
-      k.md5 = c["md5sum"];
+      k.topic = std::string(*topic);
+      k.type = text("type");
+      k.md5 = text("md5sum");
       k.wanted = topics_.empty() || topics_.count(k.topic) > 0;
       return false;
     }
-    if (op != kOpMessage) return false;
     const auto it = connections_.find(conn);
-    if (it == connections_.end() || !it->second.wanted) return false;
-    const auto time = fields_.find("time");
-    if (time == fields_.end() || time->second.size() != 8) return fail();
-    const std::uint32_t sec = ReadU32(time->second.data()), nsec = ReadU32(time->second.data() + 4);
+    if (op != kOpMessage || it == connections_.end() || !it->second.wanted) return false;
+    const std::string_view* time = fields_.Find("time");
+    if (time == nullptr || time->size() != 8) Changed(chunk_at_);
     out->topic = &it->second.topic;
     out->type = &it->second.type;
     out->md5 = &it->second.md5;
-    out->record_ns = StampNs(sec, nsec);
-    out->data = reinterpret_cast<const std::uint8_t*>(chunk_.data() + data_at);
-    out->size = data_len;
+    out->record_ns = StampNs(ReadU32(time->data()), ReadU32(time->data() + 4));
+    out->data = reinterpret_cast<const std::uint8_t*>(chunk_.data() + r.data_at);
+    out->size = r.data_len;
     return true;
   }
 
+  std::shared_ptr<const Layout> layout_;
   std::ifstream in_;
   std::set<std::string> topics_;
-  std::uintmax_t size_ = 0, at_ = 0;
-  std::string header_;
   std::vector<char> raw_, chunk_;
-  std::size_t pos_ = 0, chunks_ = 0;
+  std::size_t pos_ = 0, next_ = 0;
+  std::uint64_t chunk_at_ = 0;
   bool done_ = false;
-  std::map<std::string, std::string> fields_;
+  Fields fields_;
   std::map<std::uint32_t, Connection> connections_;
 };
 
 }  // namespace
 
-MessageStream::MessageStream(const std::string& path, std::vector<std::string> topics) {
-  RequireBagFile(path);
-  try {
-    impl_ = std::make_unique<IndexedImpl>(path, topics);
-  } catch (const rosbag::BagException& e) {
-    impl_ = std::make_unique<ScanImpl>(path, topics);
-    impl_->warnings.push_back(std::string("the bag's index is missing or damaged (") + e.what() +
-                              "): the file was probably cut short or never closed; reading its "
-                              "chunks in order up to the damage");
+MessageStream::MessageStream(std::shared_ptr<const Layout> layout,
+                             std::vector<std::string> topics) {
+  const std::string no_index = "the bag's index is missing or damaged (";
+  const std::string scanning =
+      "): the file was probably cut short or never closed; reading its chunks in order up to the "
+      "damage";
+  if (layout->indexed) {
+    try {
+      impl_ = std::make_unique<IndexedImpl>(layout->path, topics);
+      return;
+    } catch (const rosbag::BagException& e) {  // checked, yet rosbag_storage refused it
+      impl_ = std::make_unique<ScanImpl>(layout, topics);
+      impl_->warnings.push_back(no_index + e.what() + scanning);
+      return;
+    }
   }
+  const std::size_t chunks = layout->chunks.size();
+  const std::string cut = layout->cut;
+  impl_ = std::make_unique<ScanImpl>(layout, topics);
+  impl_->warnings.push_back(no_index + layout->index_problem + scanning);
+  impl_->warnings.push_back(cut + "; read " + std::to_string(chunks) +
+                            " complete chunk(s) before it");
 }
+
+MessageStream::MessageStream(const std::string& path, std::vector<std::string> topics)
+    : MessageStream(CheckBag(path), std::move(topics)) {}
 
 MessageStream::~MessageStream() = default;
 
@@ -372,51 +241,31 @@ const std::string& MessageStream::path() const {
   return impl_->path;
 }
 
-std::vector<std::pair<std::string, std::string>> Connections(const std::string& path,
-                                                             bool* indexed) {
-  RequireBagFile(path);
+std::vector<std::pair<std::string, std::string>> Connections(
+    const std::shared_ptr<const Layout>& layout) {
   std::map<std::string, std::string> topics;
-  try {
-    rosbag::Bag bag(path, rosbag::bagmode::Read);
-    rosbag::View view(bag);
-    for (const rosbag::ConnectionInfo* c : view.getConnections())
-      topics.emplace(c->topic, c->datatype);
-    if (indexed != nullptr) *indexed = true;
-  } catch (const rosbag::BagException&) {
-    ScanImpl scan(path, {});
-    Message m;
-    while (scan.Next(&m))
-      topics.emplace(*m.topic, *m.type);
-    if (indexed != nullptr) *indexed = false;
+  if (layout->indexed) {
+    SilenceRosLogging();
+    try {
+      rosbag::Bag bag(layout->path, rosbag::bagmode::Read);
+      rosbag::View view(bag);
+      for (const rosbag::ConnectionInfo* c : view.getConnections())
+        topics.emplace(c->topic, c->datatype);
+      return {topics.begin(), topics.end()};
+    } catch (const rosbag::BagException&) {  // checked, yet refused: scanned as below
+    }
   }
+  MessageStream scan(layout, {});
+  Message m;
+  while (scan.Next(&m))
+    topics.emplace(*m.topic, *m.type);
   return {topics.begin(), topics.end()};
 }
 
-std::map<std::string, std::size_t> ChunkCompressions(const std::string& path) {
-  RequireBagFile(path);
+std::map<std::string, std::size_t> ChunkCompressions(const Layout& layout) {
   std::map<std::string, std::size_t> chunks;
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  std::uintmax_t at = kMagicLength;
-  in.seekg(static_cast<std::streamoff>(at));
-  std::string header;
-  std::map<std::string, std::string> fields;
-  while (size - at >= 8) {
-    char len4[4];
-    if (!in.read(len4, 4)) break;
-    const std::uint32_t header_len = ReadU32(len4);
-    if (header_len > kMaxHeaderBytes || size - at - 4 < header_len + 4ull) break;
-    header.resize(header_len);
-    char data4[4];
-    if (!in.read(header.data(), header_len) || !in.read(data4, 4)) break;
-    const std::uint32_t data_len = ReadU32(data4);
-    at += 8 + static_cast<std::uintmax_t>(header_len);
-    if (data_len > size - at || !ParseFields(header.data(), header.size(), &fields)) break;
-    if (FieldOp(fields) == kOpChunk && data_len > 0) ++chunks[fields["compression"]];
-    in.seekg(data_len, std::ios::cur);
-    at += data_len;
-  }
+  for (const Chunk& c : layout.chunks)
+    ++chunks[c.compression];
   return chunks;
 }
 

@@ -1,8 +1,9 @@
-// Streaming access to the messages of a ROS1 bag (internal to furrow_apps; needs the ROS
-// headers). A MessageStream reads through rosbag::View (record-time order) and, when the bag
-// cannot be opened through its index (truncated, never closed), scans its chunks in file order
-// up to the damage. Either way one decompressed chunk is in memory at a time, and every message
-// is handed over as its serialised bytes, valid until the next call of Next().
+// Streaming access to the messages of a ROS1 bag (internal to furrow_datasets; needs the ROS
+// headers). Every bag is checked whole first (bag_check.hpp): rosbag_storage sees only bags that
+// passed. A MessageStream reads through rosbag::View (record-time order) and, when the bag has no
+// usable index (cut short, never closed), scans its complete chunks in file order. Either way one
+// decompressed chunk is in memory at a time, and every message is handed over as its serialised
+// bytes, valid until the next call of Next().
 #pragma once
 
 #include <ros/message_traits.h>
@@ -14,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bag_check.hpp"
 #include "furrow/core/errors.hpp"
 
 namespace furrow::datasets::bag {
@@ -29,8 +31,9 @@ struct Message {
 
 class MessageStream {
  public:
-  /// Opens `path` for the messages of `topics` (every topic when empty). Throws InputError when
-  /// the file is missing or not a bag.
+  /// Opens a checked bag for the messages of `topics` (every topic when empty).
+  MessageStream(std::shared_ptr<const Layout> layout, std::vector<std::string> topics);
+  /// Checks `path` first: InputError when it is missing, not a bag, or damaged.
   MessageStream(const std::string& path, std::vector<std::string> topics);
   ~MessageStream();
   MessageStream(const MessageStream&) = delete;
@@ -50,14 +53,17 @@ class MessageStream {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Topic -> type of every connection, from the index (an unindexed bag is scanned for them);
-/// also says whether the index was usable.
-std::vector<std::pair<std::string, std::string>> Connections(const std::string& path,
-                                                             bool* indexed);
+/// Topic -> type of every connection, from the index (an unindexed bag is scanned for them).
+std::vector<std::pair<std::string, std::string>> Connections(
+    const std::shared_ptr<const Layout>& layout);
 
-/// Chunks by compression ("none", "lz4", "bz2"), from the chunk headers alone (their data is
-/// skipped), up to the end or the first damage.
-std::map<std::string, std::size_t> ChunkCompressions(const std::string& path);
+/// The complete chunks by compression ("none", "lz4", "bz2").
+std::map<std::string, std::size_t> ChunkCompressions(const Layout& layout);
+
+/// InputError (path, topic) unless the `m.size` bytes hold a whole message of type `type` (one
+/// of the types furrow decodes): every length within the bytes, so no garbled length makes the
+/// deserialiser allocate more than the message holds.
+void RequireWholeMessage(const Message& m, const std::string& type, const std::string& path);
 
 /// The nearest double to sec.nsec (exact decimal), like a %.9f stamp read back.
 double StampSeconds(std::uint32_t sec, std::uint32_t nsec);
@@ -78,6 +84,7 @@ T Decode(const Message& m, const std::string& path) {
     throw InputError(path, "topic " + *m.topic,
                      *m.type + " with another message definition (md5 " + *m.md5 + ")");
   }
+  RequireWholeMessage(m, ros::message_traits::DataType<T>::value(), path);
   T msg;
   try {
     ros::serialization::IStream s(const_cast<std::uint8_t*>(m.data), m.size);

@@ -9,7 +9,6 @@
 #include <rosbag/view.h>
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <optional>
 
 #include "bag_stream.hpp"
@@ -64,7 +63,8 @@ BagInfo ReadBagInfo(const std::string& path) {
   BagInfo info;
   info.path = path;
   std::map<std::string, BagTopic> topics;
-  bag::MessageStream probe(path, {});  // checks the file; tells whether the index is usable
+  const auto layout = bag::CheckBag(path);
+  bag::MessageStream probe(layout, {});  // tells whether the index is usable
   if (probe.indexed()) {
     rosbag::Bag b(path, rosbag::bagmode::Read);
     info.version = std::to_string(b.getMajorVersion()) + "." + std::to_string(b.getMinorVersion());
@@ -79,9 +79,8 @@ BagInfo ReadBagInfo(const std::string& path) {
   }
   info.indexed = probe.indexed();
   info.warnings = probe.warnings();
-  std::error_code ec;
-  info.size_bytes = std::filesystem::file_size(path, ec);
-  info.chunks = bag::ChunkCompressions(path);
+  info.size_bytes = layout->file_size;
+  info.chunks = bag::ChunkCompressions(*layout);
   bool first = true;
   for (auto& [name, t] : topics) {
     if (t.messages > 1 && t.last_s > t.first_s) {
@@ -191,8 +190,8 @@ std::string PoseTopicsOf(const std::vector<std::pair<std::string, std::string>>&
 }
 
 PoseTopic ReadPoseTopic(const std::string& path, const std::string& topic, int gnss_min_status) {
-  bool indexed = true;
-  const auto connections = bag::Connections(path, &indexed);
+  const auto layout = bag::CheckBag(path);
+  const auto connections = bag::Connections(layout);
   std::string type;
   for (const auto& [name, t] : connections) {
     if (name == topic) type = t;
@@ -202,7 +201,7 @@ PoseTopic ReadPoseTopic(const std::string& path, const std::string& topic, int g
                      "not in the bag (pose topics: " + PoseTopicsOf(connections) + ")");
   }
   PoseTopicReader reader(path, topic, type, gnss_min_status);
-  bag::MessageStream stream(path, {topic});
+  bag::MessageStream stream(layout, {topic});
   bag::Message m;
   while (stream.Next(&m))
     reader.Add(m);
