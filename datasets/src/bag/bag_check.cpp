@@ -216,6 +216,14 @@ class BagChecker {
     return ReadU64(Field(name, 8, at).data());
   }
 
+  /// A time (u32 sec, u32 nsec) that ros::Time accepts: it throws on a second or more of nsec.
+  static bool TimeOk(const char* p) { return ReadU32(p + 4) < 1000000000u; }
+  void TimeField(const char* name, std::uint64_t at) const {
+    if (!TimeOk(Field(name, 8, at).data())) {
+      Fail(at, std::string("field ") + name + " holds a second or more of nanoseconds");
+    }
+  }
+
   void ReadData(const FileRecord& r, std::uint64_t cap) {
     if (r.data_len > cap) {
       Fail(r.pos, "data length " + std::to_string(r.data_len) + " is over the " +
@@ -297,7 +305,7 @@ void BagChecker::ChunkRecords(const Chunk& chunk) {
     const std::uint64_t where = chunk.compression == "none" ? chunk.data_at + at : chunk.pos;
     if (op == kOpMessage) {
       const std::uint32_t conn = U32("conn", where);
-      Field("time", 8, where);
+      TimeField("time", where);
       messages_.emplace_back(static_cast<std::uint32_t>(at), conn);
       message_conns_.insert(conn);
     } else if (op == kOpConnection) {
@@ -320,7 +328,11 @@ void BagChecker::IndexData(const FileRecord& r) {
   }
   ReadData(r, r.data_len);
   for (std::uint32_t i = 0; i < count; ++i) {
-    const std::uint32_t offset = ReadU32(data_.data() + 12 * std::size_t{i} + 8);
+    const char* entry = data_.data() + 12 * std::size_t{i};
+    if (!TimeOk(entry)) {
+      Fail(r.pos, "index entry " + std::to_string(i) + " holds a second or more of nanoseconds");
+    }
+    const std::uint32_t offset = ReadU32(entry + 8);
     const auto it = std::lower_bound(messages_.begin(), messages_.end(),
                                      std::make_pair(offset, std::uint32_t{0}));
     if (it == messages_.end() || it->first != offset || it->second != conn) {
@@ -354,8 +366,8 @@ void BagChecker::IndexRecord(const FileRecord& r) {
   }
   if (U32("ver", r.pos) != 1) Fail(r.pos, "chunk info version is not 1");
   const std::uint64_t chunk_pos = U64("chunk_pos", r.pos);
-  Field("start_time", 8, r.pos);
-  Field("end_time", 8, r.pos);
+  TimeField("start_time", r.pos);
+  TimeField("end_time", r.pos);
   const std::uint32_t count = U32("count", r.pos);
   if (std::uint64_t{count} * 8 != r.data_len) {
     Fail(r.pos, "chunk info of " + std::to_string(count) + " connections holds " +
