@@ -20,8 +20,17 @@ target_include_directories(furrow_ros_calibration_tests PRIVATE ${PROJECT_SOURCE
 # ROS1 bags: small bags written with the rosbag API in the tests (tests/support).
 if(FURROW_HAVE_ROSBAG)
   furrow_test(furrow_bag_tests
-    SOURCES bag_test.cpp dataset_fixtures.cpp
-    DEPS furrow_datasets furrow_calibration furrow_bag_writer opencv_imgproc opencv_imgcodecs)
+    SOURCES bag_test.cpp bag_check_test.cpp bag_mutation_test.cpp dataset_fixtures.cpp
+    DEPS furrow_datasets furrow_calibration furrow_bag_writer furrow_rosbag_deps opencv_imgproc
+         opencv_imgcodecs)
+  # bag_check_test.cpp decodes messages with bag/bag_stream.hpp, internal to furrow_datasets.
+  target_include_directories(furrow_bag_tests PRIVATE ${PROJECT_SOURCE_DIR}/datasets/src)
+  # The mutation test on the evo example bag with hundreds of mutants (the unit build has 24).
+  furrow_test(furrow_bag_mutation_tests
+    SOURCES bag_mutation_test.cpp dataset_fixtures.cpp
+    DEPS furrow_datasets furrow_calibration opencv_imgcodecs
+    LABEL e2e)
+  target_compile_definitions(furrow_bag_mutation_tests PRIVATE FURROW_BAG_MUTANTS=400)
   # The simulated field as a bag and as a furrow log through the whole pipeline: the same result.
   furrow_test(furrow_bag_e2e_tests
     SOURCES bag_e2e_test.cpp dataset_fixtures.cpp
