@@ -326,6 +326,10 @@ void BagChecker::IndexData(const FileRecord& r) {
     Fail(r.pos, "index data of " + std::to_string(count) + " entries hold " +
                     std::to_string(r.data_len) + " bytes, expected 12 each");
   }
+  if (count > messages_.size()) {  // before reading: the data are read whole
+    Fail(r.pos, "index data of " + std::to_string(count) + " entries for a chunk of " +
+                    std::to_string(messages_.size()) + " messages");
+  }
   ReadData(r, r.data_len);
   for (std::uint32_t i = 0; i < count; ++i) {
     const char* entry = data_.data() + 12 * std::size_t{i};
