@@ -30,7 +30,8 @@ if(FURROW_HAVE_ROSBAG)
     SOURCES bag_mutation_test.cpp dataset_fixtures.cpp
     DEPS furrow_datasets furrow_calibration opencv_imgcodecs
     LABEL e2e)
-  target_compile_definitions(furrow_bag_mutation_tests PRIVATE FURROW_BAG_MUTANTS=400)
+  target_compile_definitions(furrow_bag_mutation_tests PRIVATE FURROW_BAG_MUTANTS=400
+                             FURROW_BAG_MUTATION_SUITE=BagMutationMany)
   # The simulated field as a bag and as a furrow log through the whole pipeline: the same result.
   furrow_test(furrow_bag_e2e_tests
     SOURCES bag_e2e_test.cpp dataset_fixtures.cpp

@@ -16,6 +16,10 @@
 #ifndef FURROW_BAG_MUTANTS
 #define FURROW_BAG_MUTANTS 24
 #endif
+// The e2e build names its suite apart, so CTest keeps the two tests (and their labels) apart.
+#ifndef FURROW_BAG_MUTATION_SUITE
+#define FURROW_BAG_MUTATION_SUITE BagMutation
+#endif
 
 namespace furrow::datasets::testing {
 namespace {
@@ -34,7 +38,7 @@ std::vector<std::pair<std::size_t, std::size_t>> HeaderRanges(const std::string&
   return out;
 }
 
-TEST(BagMutation, EvoExampleMutantsReadOrAreInputErrors) {
+TEST(FURROW_BAG_MUTATION_SUITE, EvoExampleMutantsReadOrAreInputErrors) {
   if (!fs::exists(kEvoExampleBag)) GTEST_SKIP() << kEvoExampleBag << " is absent";
   const std::string valid = Slurp(kEvoExampleBag);
   const auto headers = HeaderRanges(valid);
