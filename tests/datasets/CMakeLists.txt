@@ -25,7 +25,7 @@ if(FURROW_HAVE_ROSBAG)
          opencv_imgcodecs)
   # bag_check_test.cpp decodes messages with bag/bag_stream.hpp, internal to furrow_datasets.
   target_include_directories(furrow_bag_tests PRIVATE ${PROJECT_SOURCE_DIR}/datasets/src)
-  # The mutation test on the evo example bag with hundreds of mutants (the unit build has 24).
+  # The mutation test on the evo example bag with hundreds of mutants (the unit build has 16).
   furrow_test(furrow_bag_mutation_tests
     SOURCES bag_mutation_test.cpp dataset_fixtures.cpp
     DEPS furrow_datasets furrow_calibration opencv_imgcodecs

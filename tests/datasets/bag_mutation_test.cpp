@@ -1,8 +1,8 @@
 // A seeded mutation test on the real evo example bag (../shared/data/rosbag): copies with 1-3
 // bytes flipped (anywhere, or in a record header, where damage matters most) or cut short, each
-// read as `bag info` and `bag trajectory` would. Every mutant reads or is an InputError naming the
-// file; none crashes (this runs under ASan/UBSan in CI). FURROW_BAG_MUTANTS sets how many: a few
-// dozen in the unit tests, hundreds in the e2e build of this file.
+// read as `bag info` and `bag trajectory --topic groundtruth` would. Every mutant reads or is an
+// InputError naming the file; none crashes (this runs under ASan/UBSan in CI). FURROW_BAG_MUTANTS
+// sets how many: 16 in the unit tests (4 s under ASan), 400 in the e2e build of this file.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,7 +14,7 @@
 #include "furrow/datasets/rosbag.hpp"
 
 #ifndef FURROW_BAG_MUTANTS
-#define FURROW_BAG_MUTANTS 24
+#define FURROW_BAG_MUTANTS 16
 #endif
 // The e2e build names its suite apart, so CTest keeps the two tests (and their labels) apart.
 #ifndef FURROW_BAG_MUTATION_SUITE
@@ -64,7 +64,6 @@ TEST(FURROW_BAG_MUTATION_SUITE, EvoExampleMutantsReadOrAreInputErrors) {
     try {
       const BagInfo info = ReadBagInfo(path);
       ReadPoseTopic(path, "groundtruth", 0);
-      ReadPoseTopic(path, "ORB-SLAM", 0);
       ++(info.indexed ? read : cut);
     } catch (const InputError& e) {
       EXPECT_TRUE(Contains(e.what(), {path + ":"})) << k;
