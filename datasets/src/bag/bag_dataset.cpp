@@ -17,6 +17,7 @@
 #include "../common.hpp"
 #include "bag_format.hpp"
 #include "bag_stream.hpp"
+#include "furrow/core/image_bytes.hpp"
 #include "furrow/datasets/rosbag.hpp"
 #include "pose_topic.hpp"
 
@@ -116,6 +117,8 @@ cv::Mat GrayOf(const sensor_msgs::Image& msg, const std::string& path, const std
 cv::Mat DecodeImage(const bag::Message& m, const std::string& path, const std::string& where) {
   if (*m.type == kCompressed) {
     const auto msg = bag::Decode<sensor_msgs::CompressedImage>(m, path);
+    const std::string defect = EncodedImageDefect(msg.data.data(), msg.data.size());
+    if (!defect.empty()) throw InputError(path, where, "compressed image: " + defect);
     cv::Mat gray;
     try {
       if (!msg.data.empty()) gray = cv::imdecode(msg.data, cv::IMREAD_GRAYSCALE);
