@@ -143,5 +143,24 @@ TEST_F(YamlTest, RejectsMalformed) {
   EXPECT_NE(missing.find("vocabulary.nodes[1].weight"), std::string::npos) << missing;
 }
 
+TEST_F(YamlTest, NodesOfTheWrongKindNameTheFileNotAnOpenCvAssertion) {
+  // Issue 19: a node that is a number, and a key damaged to ":603", gave OpenCV's "isMap()"
+  // assertion and "basic_string::_M_create" without the file's name.
+  std::string text = Yaml();
+  text.replace(text.find("      - { wordId:1, nodeId:2 }"), 30, "      - 7");
+  const std::string scalar = ErrorOf(text);
+  EXPECT_NE(scalar.find("bad.yml:key vocabulary.words[1]: not a mapping"), std::string::npos)
+      << scalar;
+  std::string nodes = Yaml();
+  nodes.replace(nodes.find("{ nodeId:1"), 10, "12");
+  const std::string node = ErrorOf(nodes);
+  EXPECT_NE(node.find("bad.yml"), std::string::npos) << node;
+  std::string colon = Yaml();
+  colon.replace(colon.find("{ nodeId:2"), 10, "{ :603");
+  const std::string key = ErrorOf(colon);
+  EXPECT_NE(key.find("bad.yml"), std::string::npos) << key;
+  EXPECT_EQ(key.find('\n'), std::string::npos) << key;
+}
+
 }  // namespace
 }  // namespace furrow::vocab

@@ -97,6 +97,7 @@ void ReadNodes(const cv::FileNode& nodes, const std::string& name, VocabularyNod
   for (auto it = nodes.begin(); it != nodes.end(); ++it, ++index) {
     const cv::FileNode node = *it;
     const std::string key = "vocabulary.nodes[" + std::to_string(index) + "]";
+    if (!node.isMap()) FailAtKey(name, key, "not a mapping");
     const int id = Int(node["nodeId"], name, key + ".nodeId");
     const int parent = Int(node["parentId"], name, key + ".parentId");
     if (id < 1 || static_cast<std::size_t>(id) >= n || seen[id]) {
@@ -141,6 +142,7 @@ void CheckWords(const cv::FileNode& words, const std::string& name, const Vocabu
   std::size_t index = 0;
   for (auto it = words.begin(); it != words.end(); ++it, ++index) {
     const std::string key = "vocabulary.words[" + std::to_string(index) + "]";
+    if (!(*it).isMap()) FailAtKey(name, key, "not a mapping");
     const int word = Int((*it)["wordId"], name, key + ".wordId");
     const int node = Int((*it)["nodeId"], name, key + ".nodeId");
     if (word < 0 || static_cast<std::size_t>(word) >= expected.size() || expected[word] != node) {
@@ -151,20 +153,38 @@ void CheckWords(const cv::FileNode& words, const std::string& name, const Vocabu
   }
 }
 
+/// OpenCV's message as one line (it ends with a newline).
+std::string OneLine(std::string why) {
+  for (char& c : why)
+    c = c == '\n' ? ' ' : c;
+  while (!why.empty() && why.back() == ' ')
+    why.pop_back();
+  return why;
+}
+
+Vocabulary ReadOpenedYaml(const cv::FileStorage& fs, const std::string& path);
+
 }  // namespace
 
 Vocabulary ReadYamlVocabulary(const std::string& path) {
   cv::FileStorage fs;
   try {
     if (!fs.open(path, cv::FileStorage::READ)) FailAtKey(path, "", "cannot open");
-  } catch (const cv::Exception& e) {
-    std::string why = e.msg;  // one line: OpenCV ends its message with a newline
-    for (char& c : why)
-      c = c == '\n' ? ' ' : c;
-    while (!why.empty() && why.back() == ' ')
-      why.pop_back();
-    FailAtKey(path, "", "not a readable YAML/XML file: " + why);
+  } catch (const std::exception& e) {  // cv::Exception, or std::length_error from its parser
+    FailAtKey(path, "", "not a readable YAML/XML file: " + OneLine(e.what()));
   }
+  try {
+    return ReadOpenedYaml(fs, path);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // a node of an unexpected kind that the checks missed
+    FailAtKey(path, "", "malformed DBoW2 vocabulary: " + OneLine(e.what()));
+  }
+}
+
+namespace {
+
+Vocabulary ReadOpenedYaml(const cv::FileStorage& fs, const std::string& path) {
   const cv::FileNode v = fs["vocabulary"];
   if (v.empty() || !v.isMap()) FailAtKey(path, "vocabulary", "missing");
   VocabularyNodes t;
@@ -186,6 +206,8 @@ Vocabulary ReadYamlVocabulary(const std::string& path) {
   CheckWords(v["words"], path, t);
   return Vocabulary(std::move(t));
 }
+
+}  // namespace
 
 void WriteYamlVocabulary(const Vocabulary& voc, const std::string& path) {
   // cv::FileStorage picks compression from the name, so the temporary keeps the extension.
