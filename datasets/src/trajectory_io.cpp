@@ -197,6 +197,9 @@ void WriteTrajectory(const std::string& path, const Trajectory& trajectory,
   WriteFileAtomic(path, contents);
 }
 
+/// Stamps beyond this many seconds are another unit (epoch nanoseconds are about 1.8e18).
+constexpr double kMaxStampS = 1e11;
+
 std::vector<double> ReadTimes(const std::string& path) {
   const std::vector<TextLine> lines = detail::ReadDataLines(path);
   std::vector<double> times;
@@ -207,6 +210,11 @@ std::vector<double> ReadTimes(const std::string& path) {
                        "expected one stamp, got " + std::to_string(fields.size()) + " fields");
     }
     times.push_back(detail::ParseNumber(fields[0], path, lines[i].number, "stamp"));
+    if (std::abs(times[i]) > kMaxStampS) {
+      throw InputError(path, LineLocation(lines[i].number),
+                       "stamp " + fields[0] + " is not a time in seconds (|t| > 1e11 s, 3000 " +
+                           "years; nanoseconds?)");
+    }
     if (i > 0 && !(times[i] > times[i - 1])) {
       throw InputError(path, LineLocation(lines[i].number),
                        "stamp " + fields[0] + " is not after the previous one (" +

@@ -152,6 +152,12 @@ TEST(TrajectoryIo, TimesFileIsValidated) {
                        {"times.txt:line 3", "increase"}));
   WriteText(dir / "times.txt", "0.0\n0.1 0.2\n");
   EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTimes(dir / "times.txt"); }), {"line 2"}));
+  // Issue 19: epoch nanoseconds are not seconds.
+  WriteText(dir / "times.txt", "1766000000000000000\n1766000000100000000\n");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTimes(dir / "times.txt"); }),
+                       {"times.txt:line 1", "not a time in seconds", "nanoseconds?"}));
+  WriteText(dir / "times.txt", "1766000000.0\n1766000000.1\n");  // epoch seconds are
+  EXPECT_EQ(ReadTimes(dir / "times.txt").size(), 2u);
   WriteText(dir / "times.txt", "0.0\n");
   WriteText(dir / "k.txt", "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 0 0 1 0\n");
   EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "k.txt", dir / "times.txt"); }),
