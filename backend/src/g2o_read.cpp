@@ -1,4 +1,6 @@
+#include <Eigen/Eigenvalues>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -8,9 +10,13 @@
 
 #include "furrow/backend/g2o.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/excerpt.hpp"
+#include "furrow/core/format.hpp"
 
 namespace furrow::backend {
 namespace {
+
+constexpr double kPsdTolerance = 1e-6;  // relative to the largest |eigenvalue|
 
 // Walks the whitespace-separated values of one line, naming the line in every error.
 class LineParser {
@@ -25,12 +31,21 @@ class LineParser {
       ++p_;
     return std::string(start, p_);
   }
-  std::int64_t Id() {
+  // A vertex (or offset) id in 0..kMaxG2oId, the range of g2o's own int ids.
+  std::int64_t Id(const char* what = "vertex id") {
     Skip();
+    const char* start = p_;
     char* end = nullptr;
+    errno = 0;
     const long long v = std::strtoll(p_, &end, 10);
     if (end == p_ || (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))) {
-      Fail("expected an integer vertex id");
+      Fail(*p_ == '\0' ? std::string("too few values")
+                       : std::string("expected an integer ") + what + ", got '" + Token() + "'");
+    }
+    if (errno == ERANGE || v < 0 || v > kMaxG2oId) {
+      p_ = start;
+      Fail(std::string(what) + " " + Token() + " is out of range (0.." + std::to_string(kMaxG2oId) +
+           ")");
     }
     p_ = end;
     return v;
@@ -40,9 +55,10 @@ class LineParser {
     char* end = nullptr;
     const double v = std::strtod(p_, &end);
     if (end == p_ || (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))) {
-      Fail(*p_ == '\0' ? "too few values" : "malformed number");
+      if (*p_ == '\0') Fail("too few values");
+      Fail("malformed number '" + Token() + "'");
     }
-    if (!std::isfinite(v)) Fail("non-finite value");
+    if (!std::isfinite(v)) Fail("non-finite value '" + Token() + "'");
     p_ = end;
     return v;
   }
@@ -58,6 +74,13 @@ class LineParser {
   }
 
  private:
+  // The token at the current position, as an error may quote it.
+  std::string Token() const {
+    const char* end = p_;
+    while (*end != '\0' && !std::isspace(static_cast<unsigned char>(*end)))
+      ++end;
+    return Excerpt(std::string_view(p_, static_cast<std::size_t>(end - p_)));
+  }
   void Skip() {
     while (*p_ != '\0' && std::isspace(static_cast<unsigned char>(*p_)))
       ++p_;
@@ -67,30 +90,73 @@ class LineParser {
   int line_;
 };
 
+Eigen::Vector3d ReadTranslation(LineParser& in, bool planar) {
+  Eigen::Vector3d t = Eigen::Vector3d::Zero();
+  for (int i = 0; i < (planar ? 2 : 3); ++i)
+    t[i] = in.Number();
+  const double norm = t.stableNorm();
+  if (norm > kMaxG2oTranslationM) {
+    in.Fail("translation of " + General(norm, 3) + " m is beyond " +
+            General(kMaxG2oTranslationM, 3) + " m");
+  }
+  return t;
+}
+
+// Files carry quaternions with a few digits: within kG2oQuaternionTolerance of unit norm they are
+// normalised, beyond it they are no rotation (a typo, a corrupted value, an overflow).
 Pose ReadSe3(LineParser& in) {
-  double v[7];
+  const Eigen::Vector3d t = ReadTranslation(in, false);
+  double v[4];
   for (double& x : v)
     x = in.Number();
-  const Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-  if (q.norm() < 1e-9) in.Fail("zero quaternion");
-  return Pose(q, Eigen::Vector3d(v[0], v[1], v[2]));
+  const Eigen::Quaterniond q(v[3], v[0], v[1], v[2]);
+  const double norm = q.coeffs().stableNorm();
+  if (!(std::abs(norm - 1.0) <= kG2oQuaternionTolerance)) {
+    in.Fail("quaternion norm " + General(norm, 6) + " is not 1 (tolerance " +
+            General(kG2oQuaternionTolerance, 1) + ")");
+  }
+  return Pose(q, t);
 }
 
 Pose ReadSe2(LineParser& in) {
-  const double x = in.Number(), y = in.Number(), yaw = in.Number();
-  return Pose(ExpSO3(Eigen::Vector3d(0.0, 0.0, yaw)), Eigen::Vector3d(x, y, 0.0));
+  const Eigen::Vector3d t = ReadTranslation(in, true);
+  const double yaw = in.Number();
+  return Pose(ExpSO3(Eigen::Vector3d(0.0, 0.0, yaw)), t);
+}
+
+// Symmetric by construction (the file holds the upper triangle); the entries must be at most
+// kMaxG2oInformation and the matrix positive semi-definite up to rounding (the backend repairs a
+// singular one, as real datasets carry, but a negative eigenvalue is no information).
+template <int N>
+void CheckInformation(LineParser& in, const Eigen::Matrix<double, N, N>& info) {
+  const double largest = info.cwiseAbs().maxCoeff();
+  if (largest > kMaxG2oInformation) {
+    in.Fail("information entry " + General(largest, 3) + " is beyond " +
+            General(kMaxG2oInformation, 3));
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, N, N>> eigen(info,
+                                                                         Eigen::EigenvaluesOnly);
+  const double lowest = eigen.eigenvalues().minCoeff();
+  const double top = eigen.eigenvalues().cwiseAbs().maxCoeff();
+  if (lowest < -kPsdTolerance * top) {
+    in.Fail("information matrix is not positive semi-definite (eigenvalue " + General(lowest, 3) +
+            ")");
+  }
 }
 
 Matrix6d ReadInformation(LineParser& in, bool planar) {
   Matrix6d info = Matrix6d::Zero();
+  Eigen::Matrix3d planar_info = Eigen::Matrix3d::Zero();
   const int n = planar ? 3 : 6;
   for (int r = 0; r < n; ++r) {
     for (int c = r; c < n; ++c) {
       const int i = planar ? kPlanarInformationIndex[r] : r;
       const int j = planar ? kPlanarInformationIndex[c] : c;
       info(i, j) = info(j, i) = in.Number();
+      if (planar) planar_info(r, c) = planar_info(c, r) = info(i, j);
     }
   }
+  planar ? CheckInformation<3>(in, planar_info) : CheckInformation<6>(in, info);
   return info;
 }
 
@@ -125,7 +191,7 @@ struct Reader {
     e.id = static_cast<std::int64_t>(graph.edges.size());
     e.a = in.Id();
     e.b = prior ? e.a : in.Id();
-    if (prior && d == 3 && offsets.count(in.Id()) == 0) {
+    if (prior && d == 3 && offsets.count(in.Id("offset id")) == 0) {
       in.Fail("EDGE_SE3_PRIOR names an offset no identity PARAMS_SE3OFFSET declared");
     }
     e.T_a_b = d == 3 ? ReadSe3(in) : ReadSe2(in);
@@ -137,7 +203,7 @@ struct Reader {
     edge_line.push_back(line);
   }
   void Offset(LineParser& in, int line) {
-    const std::int64_t id = in.Id();
+    const std::int64_t id = in.Id("offset id");
     const Pose T = ReadSe3(in);
     if (T.translation().norm() > 0.0 || T.AngleRad() > 0.0) {
       in.Fail("only the identity PARAMS_SE3OFFSET is supported");
@@ -151,6 +217,7 @@ struct Reader {
   }
   void Line(const std::string& text, int line) {
     LineParser in(text, name, line);
+    if (text.find('\0') != std::string::npos) in.Fail("holds a NUL byte: not a g2o text file");
     const std::string tag = in.Tag();
     if (tag.empty() || tag[0] == '#') return;
     if (tag == "VERTEX_SE3:QUAT") {
@@ -166,7 +233,7 @@ struct Reader {
     } else if (tag == "FIX") {
       Fix(in, line);
     } else {
-      in.Fail("unsupported record '" + tag + "'");
+      in.Fail("unsupported record '" + Excerpt(tag) + "'");
     }
     in.End();
   }
@@ -200,6 +267,7 @@ PoseGraph ParseG2o(std::istream& in, const std::string& name) {
   for (int line = 1; std::getline(in, text); ++line)
     reader.Line(text, line);
   if (in.bad()) throw InputError(name, "", "read error");
+  if (reader.graph.nodes.empty()) throw InputError(name, "", "no vertices (an empty graph)");
   reader.Resolve();
   return std::move(reader.graph);
 }

@@ -1,7 +1,9 @@
+#include <cmath>
 #include <string>
 
 #include "furrow/backend/g2o.hpp"
 #include "furrow/core/atomic_file.hpp"
+#include "furrow/core/errors.hpp"
 #include "furrow/core/format.hpp"
 
 namespace furrow::backend {
@@ -17,7 +19,14 @@ void Put(std::string& out, std::int64_t v) {
   out += std::to_string(v);
 }
 
+// Never writes what ReadG2o would reject: a non-finite value or a quaternion that is not unit.
+void CheckWritable(const Pose& T) {
+  FURROW_CHECK(T.IsFinite() && std::abs(T.quaternion().norm() - 1.0) < 1e-9,
+               "writing a non-finite pose or a quaternion that is not unit to g2o");
+}
+
 void PutSe3(std::string& out, const Pose& T) {
+  CheckWritable(T);
   for (int i = 0; i < 3; ++i)
     Put(out, T.translation()[i]);
   for (int i = 0; i < 4; ++i)
@@ -25,6 +34,7 @@ void PutSe3(std::string& out, const Pose& T) {
 }
 
 void PutSe2(std::string& out, const Pose& T) {
+  CheckWritable(T);
   Put(out, T.translation().x());
   Put(out, T.translation().y());
   Put(out, LogSO3(T.quaternion()).z());

@@ -35,7 +35,7 @@ const char* const kSe3 =
     "VERTEX_SE3:QUAT 11 1 2 3 0 0 0.7071067811865476 0.7071067811865476\n"
     "VERTEX_SE3:QUAT 15 4 5 6 0 0 0 1\n"
     "EDGE_SE3:QUAT 10 11 1 2 3 0 0 0.7071067811865476 0.7071067811865476 "
-    "1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21\n"
+    "101 1 2 3 4 5 102 6 7 8 9 103 10 11 12 104 13 14 105 15 106\n"
     "EDGE_SE3:QUAT 15 10 -4 -5 -6 0 0 0 1 "
     "1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n"
     "FIX 10\n";
@@ -55,12 +55,12 @@ TEST(G2o, ReadsSe3VerticesEdgesAndFix) {
   EXPECT_EQ(e.b, 11);
   EXPECT_EQ(e.kind, EdgeKind::kOdometry);
   EXPECT_EQ(graph.edges[1].kind, EdgeKind::kLoop);
-  // Upper triangle row by row: (0,0)=1 (0,1)=2 ... (0,5)=6 (1,1)=7 ... (5,5)=21.
-  EXPECT_EQ(e.information(0, 5), 6.0);
-  EXPECT_EQ(e.information(5, 0), 6.0);
-  EXPECT_EQ(e.information(1, 1), 7.0);
-  EXPECT_EQ(e.information(4, 5), 20.0);
-  EXPECT_EQ(e.information(5, 5), 21.0);
+  // Upper triangle row by row: (0,0)=101 (0,1)=1 ... (0,5)=5 (1,1)=102 ... (5,5)=106.
+  EXPECT_EQ(e.information(0, 5), 5.0);
+  EXPECT_EQ(e.information(5, 0), 5.0);
+  EXPECT_EQ(e.information(1, 1), 102.0);
+  EXPECT_EQ(e.information(4, 5), 15.0);
+  EXPECT_EQ(e.information(5, 5), 106.0);
 }
 
 TEST(G2o, ReadsSe2IntoThePlanarEmbedding) {
@@ -153,12 +153,101 @@ TEST(G2o, ErrorsNameTheLine) {
   EXPECT_EQ(ErrorLocation("VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1 9\n", &reason), "line 1");
   EXPECT_EQ(reason, "unexpected extra values");
   EXPECT_EQ(ErrorLocation("\nVERTEX_SE2 0 0 zero 0\n", &reason), "line 2");
-  EXPECT_EQ(reason, "malformed number");
+  EXPECT_EQ(reason, "malformed number 'zero'");
   EXPECT_EQ(ErrorLocation("VERTEX_SE2 0 0 nan 0\n", &reason), "line 1");
-  EXPECT_EQ(reason, "non-finite value");
+  EXPECT_EQ(reason, "non-finite value 'nan'");
   EXPECT_EQ(ErrorLocation("VERTEX_SE2 x 0 0 0\n"), "line 1");
   EXPECT_EQ(ErrorLocation("VERTEX_SE3:QUAT 0 0 0 0 0 0 0 0\n", &reason), "line 1");
-  EXPECT_EQ(reason, "zero quaternion");
+  EXPECT_EQ(reason, "quaternion norm 0 is not 1 (tolerance 0.001)");
+}
+
+TEST(G2o, EmptyFileIsAnError) {
+  for (const char* text : {"", "\n", "# only a comment\n"}) {
+    std::string reason;
+    EXPECT_EQ(ErrorLocation(text, &reason), "") << text;
+    EXPECT_EQ(reason, "no vertices (an empty graph)");
+  }
+}
+
+const char* const kEdge01 = "EDGE_SE3:QUAT 0 1 ";
+const char* const kUnitInformation = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n";
+
+std::string TwoVertices(const std::string& second_vertex, const std::string& edge) {
+  return "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 " + second_vertex + "\n" + edge;
+}
+
+TEST(G2o, QuaternionsNearUnitAreNormalisedOthersRejected) {
+  // Six digits, as files are written: normalised.
+  const PoseGraph graph = Parse(TwoVertices("1 0 0 0 0 0.7071 0.7071", ""));
+  EXPECT_NEAR(graph.nodes.at(1).T_w_k.quaternion().norm(), 1.0, 1e-15);
+  EXPECT_NEAR(graph.nodes.at(1).T_w_k.AngleRad(), M_PI / 2.0, 1e-12);
+  std::string reason;
+  EXPECT_EQ(ErrorLocation(TwoVertices("1 0 0 0 0 0 1e300", ""), &reason), "line 2");
+  EXPECT_NE(reason.find("quaternion norm 1e+300 is not 1"), std::string::npos) << reason;
+  EXPECT_EQ(ErrorLocation(TwoVertices("1 0 0 0 0 0 1.01", ""), &reason), "line 2");
+  EXPECT_NE(reason.find("quaternion norm 1.01 is not 1"), std::string::npos) << reason;
+  EXPECT_EQ(ErrorLocation(TwoVertices("1 0 0 0 0 0 1",
+                                      std::string(kEdge01) + "1 0 0 0 0 0 2" + kUnitInformation),
+                          &reason),
+            "line 3");
+  EXPECT_NE(reason.find("quaternion norm 2"), std::string::npos) << reason;
+}
+
+TEST(G2o, AbsurdTranslationsAndInformationAreRejected) {
+  std::string reason;
+  EXPECT_EQ(ErrorLocation(TwoVertices("2e8 0 0 0 0 0 1", ""), &reason), "line 2");
+  EXPECT_EQ(reason, "translation of 2e+08 m is beyond 1e+08 m");
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 0 0 -1e300 0\n", &reason), "line 1");
+  EXPECT_NE(reason.find("translation of 1e+300 m"), std::string::npos);
+  const std::string vertices = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n";
+  EXPECT_EQ(ErrorLocation(vertices + kEdge01 +
+                              "1 0 0 0 0 0 1 1e300 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 "
+                              "0 0 1 0 1\n",
+                          &reason),
+            "line 3");
+  EXPECT_EQ(reason, "information entry 1e+300 is beyond 1e+12");
+  EXPECT_EQ(ErrorLocation(vertices + kEdge01 +
+                              "1 0 0 0 0 0 1 1 0 0 0 0 0 1 0 0 0 0 -1 0 0 0 1 "
+                              "0 0 1 0 1\n",
+                          &reason),
+            "line 3");
+  EXPECT_NE(reason.find("not positive semi-definite"), std::string::npos) << reason;
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\n"
+                          "EDGE_SE2 0 1 1 0 0 1 2 0 1 0 1\n",
+                          &reason),
+            "line 3");
+  EXPECT_NE(reason.find("not positive semi-definite"), std::string::npos) << reason;
+  // A singular (but semi-definite) matrix is left to the backend's repair, as real graphs carry.
+  EXPECT_EQ(ErrorLocation(vertices + kEdge01 +
+                          "1 0 0 0 0 0 1 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 "
+                          "0 0 1 0 0\n"),
+            "no error");
+}
+
+TEST(G2o, IdsOutOfRangeAreRejected) {
+  std::string reason;
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 2147483647 0 0 0\n"), "no error");
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 2147483648 0 0 0\n", &reason), "line 1");
+  EXPECT_EQ(reason, "vertex id 2147483648 is out of range (0..2147483647)");
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 99999999999999999999 0 0 0\n", &reason), "line 1");
+  EXPECT_EQ(reason, "vertex id 99999999999999999999 is out of range (0..2147483647)");
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 -5 0 0 0\n", &reason), "line 1");
+  EXPECT_EQ(reason, "vertex id -5 is out of range (0..2147483647)");
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 0 0 0 0\nFIX 0 4294967296\n", &reason), "line 2");
+  EXPECT_NE(reason.find("4294967296"), std::string::npos);
+}
+
+TEST(G2o, ErrorsQuoteAShortPrintableExcerpt) {
+  std::string reason;
+  const std::string garbage = "VERTEX_SE2 0 0 0 0\n\x1b[31m\xff\xfe" + std::string(500, 'A') + "\n";
+  EXPECT_EQ(ErrorLocation(garbage, &reason), "line 2");
+  EXPECT_EQ(reason.find('\x1b'), std::string::npos);
+  EXPECT_NE(reason.find("'\\x1b[31m\\xff\\xfeAAA"), std::string::npos) << reason;
+  EXPECT_LT(reason.size(), 80u) << reason;
+  EXPECT_EQ(ErrorLocation(std::string("VERTEX_SE2 0 0 0 0\n\0\x01\x02\n", 23), &reason), "line 2");
+  EXPECT_NE(reason.find("NUL byte"), std::string::npos);
+  EXPECT_EQ(ErrorLocation("VERTEX_SE2 0 0 " + std::string(300, '7') + "x 0\n", &reason), "line 1");
+  EXPECT_LT(reason.size(), 80u) << reason;
 }
 
 TEST(G2o, StructuralErrorsNameTheLine) {
@@ -186,12 +275,6 @@ TEST(G2o, MissingFileIsAnInputError) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), "/nonexistent/graph.g2o");
   }
-}
-
-TEST(G2o, EmptyFileIsAnEmptyGraph) {
-  const PoseGraph graph = Parse("");
-  EXPECT_TRUE(graph.nodes.empty());
-  EXPECT_TRUE(graph.edges.empty());
 }
 
 }  // namespace
