@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/excerpt.hpp"
 #include "furrow/core/format.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 #include "text.hpp"
@@ -36,7 +37,7 @@ std::vector<StampedFile> ReadCameraCsv(const fs::path& cam_folder) {
     if (!files.empty() && !(t_s > files.back().t_s)) {
       throw InputError(
           csv, detail::LineLocation(line.number),
-          "stamp " + fields[0] + " is not after the previous one: stamps must increase");
+          "stamp " + Excerpt(fields[0]) + " is not after the previous one: stamps must increase");
     }
     files.push_back({t_s, cam_folder / "data" / fields[1]});
   }

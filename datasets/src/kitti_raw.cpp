@@ -29,6 +29,7 @@
 #include "common.hpp"
 #include "furrow/core/angles.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/excerpt.hpp"
 #include "furrow/core/format.hpp"
 #include "text.hpp"
 
@@ -47,14 +48,6 @@ std::int64_t DaysFromCivil(std::int64_t y, int m, int d) {
   const std::int64_t doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
   const std::int64_t doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
   return era * 146097 + doe - 719468;
-}
-
-/// `text` for an error line: at most 40 characters, anything not printable ASCII as '?'.
-std::string Shown(const std::string& text) {
-  std::string out = text.substr(0, 40);
-  for (char& c : out)
-    c = c >= 0x20 && c < 0x7f ? c : '?';
-  return text.size() > 40 ? out + "..." : out;
 }
 
 bool Digits(const std::string& s, std::size_t from, std::size_t count, int* out) {
@@ -90,12 +83,13 @@ std::int64_t ParseDateTime(const std::string& text, const std::string& file, int
       fraction_ns *= 10;
   }
   if (!shape || !fraction) {
-    throw InputError(file, detail::LineLocation(line),
-                     "expected a stamp `YYYY-MM-DD HH:MM:SS.nnnnnnnnn`, got '" + Shown(text) + "'");
+    throw InputError(
+        file, detail::LineLocation(line),
+        "expected a stamp `YYYY-MM-DD HH:MM:SS.nnnnnnnnn`, got '" + Excerpt(text) + "'");
   }
   if (month < 1 || month > 12 || day < 1 || day > 31 || hour > 23 || minute > 59 || second > 60) {
     throw InputError(file, detail::LineLocation(line),
-                     "stamp '" + Shown(text) + "' is not a valid date and time");
+                     "stamp '" + Excerpt(text) + "' is not a valid date and time");
   }
   const std::int64_t days = DaysFromCivil(year, month, day);
   return ((days * 24 + hour) * 60 + minute) * 60 * kNsPerS + second * kNsPerS + fraction_ns;

@@ -7,6 +7,7 @@
 #include <system_error>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/core/excerpt.hpp"
 
 namespace furrow::datasets::detail {
 namespace {
@@ -84,10 +85,10 @@ double ParseNumber(const std::string& field, const std::string& file, int line,
                    const std::string& what) {
   double value = 0.0;
   if (!ParseWhole(field.data(), field.data() + field.size(), &value)) {
-    throw InputError(file, LineLocation(line), what + " '" + field + "' is not a number");
+    throw InputError(file, LineLocation(line), what + " '" + Excerpt(field) + "' is not a number");
   }
   if (!std::isfinite(value)) {
-    throw InputError(file, LineLocation(line), what + " '" + field + "' is not finite");
+    throw InputError(file, LineLocation(line), what + " '" + Excerpt(field) + "' is not finite");
   }
   return value;
 }

@@ -20,7 +20,8 @@ std::string LineLocation(int number);
 std::vector<TextLine> ReadDataLines(const std::string& path);
 /// Splits on whitespace (sep == ' ') or on `sep`, trimming each field.
 std::vector<std::string> SplitFields(const std::string& text, char sep = ' ');
-/// Parses a whole field as a finite number; what names the field in the error ("field 3").
+/// Parses a whole field as a finite number; what names the field in the error ("field 3"),
+/// which quotes the field as an Excerpt (short and printable, whatever the file holds).
 double ParseNumber(const std::string& field, const std::string& file, int line,
                    const std::string& what);
 /// Parses a nanosecond stamp ("1403715273262142976" or with a fraction) into seconds, keeping

@@ -4,6 +4,7 @@
 
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
+#include "furrow/core/excerpt.hpp"
 #include "furrow/core/format.hpp"
 #include "text.hpp"
 
@@ -13,7 +14,6 @@ namespace {
 using detail::LineLocation;
 using detail::TextLine;
 
-constexpr double kMinQuaternionNorm = 1e-3;
 constexpr double kOrthonormalTolerance = 1e-3;
 
 std::vector<TextLine> ReadPoseLines(const std::string& path) {
@@ -45,12 +45,27 @@ std::vector<double> NumbersOf(const std::vector<std::string>& fields, std::size_
   return values;
 }
 
+void CheckPosition(const Eigen::Vector3d& t, const std::string& path, int line) {
+  const double norm = t.stableNorm();
+  if (norm > kMaxTrajectoryPositionM) {
+    throw InputError(path, LineLocation(line),
+                     "position " + General(norm, 3) + " m from the origin is beyond " +
+                         General(kMaxTrajectoryPositionM, 3) + " m");
+  }
+}
+
+// Files round quaternions to a few digits: within the tolerance of unit norm they are
+// normalised, beyond it they are no rotation.
 Pose PoseFromQuaternion(double qw, double qx, double qy, double qz, const Eigen::Vector3d& t,
                         const std::string& path, int line) {
   const Eigen::Quaterniond q(qw, qx, qy, qz);
-  if (q.norm() < kMinQuaternionNorm) {
-    throw InputError(path, LineLocation(line), "quaternion norm is near 0, not a rotation");
+  const double norm = q.coeffs().stableNorm();
+  if (!(std::abs(norm - 1.0) <= kQuaternionNormTolerance)) {
+    throw InputError(path, LineLocation(line),
+                     "quaternion norm " + General(norm, 6) + " is not 1 (tolerance " +
+                         General(kQuaternionNormTolerance, 1) + ")");
   }
+  CheckPosition(t, path, line);
   return Pose(q, t);
 }
 
@@ -62,11 +77,13 @@ Pose PoseFromRows(const std::vector<double>& v, const std::string& path, int lin
   }
   const Eigen::Matrix3d R = T.leftCols<3>();
   const double error = (R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-  if (error > kOrthonormalTolerance || R.determinant() < 0.0) {
+  // Written so that a NaN (an overflow of huge entries) fails too.
+  if (!(error <= kOrthonormalTolerance) || !(R.determinant() > 0.0)) {
     throw InputError(path, LineLocation(line),
-                     "rotation block is not orthonormal (|R^T R - I| = " + std::to_string(error) +
-                         ", det = " + std::to_string(R.determinant()) + ")");
+                     "rotation block is not orthonormal (|R^T R - I| = " + General(error, 6) +
+                         ", det = " + General(R.determinant(), 6) + ")");
   }
+  CheckPosition(T.col(3), path, line);
   return Pose(R, T.col(3));
 }
 
@@ -209,7 +226,7 @@ std::vector<double> ReadTimes(const std::string& path) {
     times.push_back(detail::ParseNumber(fields[0], path, lines[i].number, "stamp"));
     if (i > 0 && !(times[i] > times[i - 1])) {
       throw InputError(path, LineLocation(lines[i].number),
-                       "stamp " + fields[0] + " is not after the previous one (" +
+                       "stamp " + Excerpt(fields[0]) + " is not after the previous one (" +
                            LineLocation(lines[i - 1].number) + "): stamps must increase");
     }
   }

@@ -161,7 +161,7 @@ TEST(KittiRaw, BadInputNamesTheFileAndTheProblem) {
   WriteText(stamps, good0 + "\n" + KittiStamp(55100000000LL) + "\n");
   EXPECT_TRUE(Contains(error(), {"timestamps.txt", "has 2 stamps", "frame number 2"}));
   WriteText(stamps, std::string("\x01\x02garbage\n"));
-  EXPECT_TRUE(Contains(error(), {"'??garbage'"}));
+  EXPECT_TRUE(Contains(error(), {"'\\x01\\x02garbage'"}));
   WriteText(stamps, "");
   EXPECT_TRUE(Contains(error(), {"timestamps.txt", "no stamps"}));
 

@@ -135,6 +135,53 @@ TEST(TrajectoryIo, RejectsZeroQuaternion) {
       Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "t.txt"); }), {"line 1", "quaternion"}));
 }
 
+TEST(TrajectoryIo, NormalisesNearUnitQuaternionsRejectsOthers) {
+  TempDir dir;
+  WriteText(dir / "ok.txt", "1.0 0 0 0 0 0 0.7071 0.7071\n");
+  const Trajectory ok = ReadTrajectoryAuto(dir / "ok.txt");
+  EXPECT_NEAR(ok[0].pose.quaternion().norm(), 1.0, 1e-15);
+  for (const char* q : {"0 0 0 1e300", "0 0 0 1.01", "0 0 0 0.5"}) {
+    WriteText(dir / "t.txt", "1.0 0 0 0 0 0 0 1\n2.0 0 0 0 " + std::string(q) + "\n");
+    EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "t.txt"); }),
+                         {"t.txt:line 2", "quaternion norm", "is not 1 (tolerance 0.001)"}))
+        << q;
+  }
+  WriteText(dir / "e.csv", "#h\n1,0,0,0,1e300,0,0,0\n");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "e.csv"); }),
+                       {"e.csv:line 2", "quaternion norm 1e+300"}));
+}
+
+TEST(TrajectoryIo, RejectsAbsurdPositions) {
+  TempDir dir;
+  WriteText(dir / "t.txt", "1.0 0 0 0 0 0 0 1\n2.0 1e308 0 0 0 0 0 1\n");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "t.txt"); }),
+                       {"t.txt:line 2", "position 1e+308 m from the origin is beyond 1e+08 m"}));
+  WriteText(dir / "k.txt", "1 0 0 0 0 1 0 0 0 0 1 -2e8\n");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "k.txt"); }),
+                       {"k.txt:line 1", "position 2e+08 m"}));
+  // Entries so large that R^T R overflows (inf - inf = NaN) are not orthonormal either.
+  WriteText(dir / "r.txt", "1e300 0 0 0 0 1e300 0 0 0 0 1e300 0\n");
+  EXPECT_TRUE(Contains(InputErrorOf([&] { ReadTrajectoryAuto(dir / "r.txt"); }),
+                       {"r.txt:line 1", "not orthonormal"}));
+  WriteText(dir / "u.txt", "0 1.3e7 -1.2e7 3e6 0 0 0 1\n");  // UTM/ECEF magnitudes are fine
+  EXPECT_EQ(ReadTrajectoryAuto(dir / "u.txt").size(), 1u);
+}
+
+TEST(TrajectoryIo, ErrorsQuoteAShortPrintableExcerpt) {
+  TempDir dir;
+  WriteText(dir / "t.txt", "1.0 0 0 \x1b[2J\xff" + std::string(200, '9') + " 0 0 0 1\n");
+  const std::string error =
+      InputErrorOf([&] { ReadTrajectory(dir / "t.txt", TrajectoryFormat::kTum); });
+  EXPECT_TRUE(Contains(error, {"t.txt:line 1", "'\\x1b[2J\\xff999", "...' is not a number"}))
+      << error;
+  EXPECT_EQ(error.find('\x1b'), std::string::npos);
+  EXPECT_LT(error.size(), 200u);
+  WriteText(dir / "times.txt", "1.0\n" + std::string(100, '0') + "1\n");
+  const std::string stamps = InputErrorOf([&] { ReadTimes(dir / "times.txt"); });
+  EXPECT_TRUE(Contains(stamps, {"times.txt:line 2", "is not after the previous one"})) << stamps;
+  EXPECT_LT(stamps.size(), 200u) << stamps;
+}
+
 TEST(TrajectoryIo, RejectsStampsThatDoNotIncrease) {
   TempDir dir;
   WriteText(dir / "t.txt", "1.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1\n2.0 0 0 0 0 0 0 1\n");

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "furrow/core/errors.hpp"
+#include "furrow/core/excerpt.hpp"
 #include "furrow/vocab/io.hpp"
 
 namespace furrow::vocab {
@@ -66,7 +67,7 @@ long TextParser::Integer(std::string_view token, const char* what) const {
   long value = 0;
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (ec != std::errc() || end != token.data() + token.size()) {
-    Fail(line_, std::string(what) + " '" + std::string(token) + "' is not an integer");
+    Fail(line_, std::string(what) + " '" + Excerpt(token) + "' is not an integer");
   }
   return value;
 }
@@ -150,7 +151,7 @@ double TextParser::ParseWeight(std::string_view token) const {
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), weight);
   if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(weight) ||
       weight < 0) {
-    Fail(line_, "weight '" + std::string(token) + "' is not a finite number >= 0");
+    Fail(line_, "weight '" + Excerpt(token) + "' is not a finite number >= 0");
   }
   return weight;
 }

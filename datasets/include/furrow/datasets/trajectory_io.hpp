@@ -2,8 +2,9 @@
 // row-major 3x4 T_w_c, one pose a line, stamps from a separate times file or the index), EuRoC
 // csv (`ns, px, py, pz, qw, qx, qy, qz[, ...]`, extra columns ignored, `#` header). Reading
 // validates every line (field count, numbers that parse whole and are finite, KITTI rotation
-// orthonormal within 1e-3, quaternion norm not near 0, TUM/EuRoC stamps strictly increasing) and
-// throws InputError naming the file and line; writing is atomic and keeps full precision.
+// orthonormal within 1e-3, quaternion norm 1 within kQuaternionNormTolerance (then normalised),
+// positions within kMaxTrajectoryPositionM of the origin, TUM/EuRoC stamps strictly increasing)
+// and throws InputError naming the file and line; writing is atomic and keeps full precision.
 #pragma once
 
 #include <string>
@@ -13,6 +14,12 @@
 #include "furrow/core/frame.hpp"
 
 namespace furrow::datasets {
+
+/// Quaternions with | |q| - 1 | within this are normalised (files round them to a few digits);
+/// beyond it a line is rejected.
+inline constexpr double kQuaternionNormTolerance = 1e-3;
+/// Largest distance of a position from the origin, m: UTM and ECEF coordinates stay below 2e7.
+inline constexpr double kMaxTrajectoryPositionM = 1e8;
 
 enum class TrajectoryFormat { kTum, kKitti, kEuroc };
 /// The formats' names in messages and on the command line (--format).
