@@ -1,5 +1,6 @@
 #include "furrow/eval/eval.hpp"
 
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -38,6 +39,22 @@ void ComputeAbsoluteErrors(EvalResult* result) {
   for (std::size_t i = 0; i < trans.size(); ++i) {
     result->errors[i] = {result->ref_matched[i].t_s, trans[i], rot[i]};
   }
+}
+
+bool StatsFinite(const ErrorStats& s) {
+  return s.count == 0 ||
+         (std::isfinite(s.rmse) && std::isfinite(s.mean) && std::isfinite(s.median) &&
+          std::isfinite(s.std) && std::isfinite(s.min) && std::isfinite(s.max));
+}
+
+// Every figure a valid result reports (statistics without samples are not reported).
+bool FiguresFinite(const EvalResult& r) {
+  const bool kitti =
+      !r.kitti || (std::isfinite(r.kitti->t_err_pct) && std::isfinite(r.kitti->r_err_deg_per_100m));
+  return std::isfinite(r.alignment.scale) && r.alignment.T_ref_est.IsFinite() &&
+         StatsFinite(r.ate) && StatsFinite(r.ate_rot_deg) && StatsFinite(r.rpe.trans) &&
+         StatsFinite(r.rpe.rot_deg) && kitti && std::isfinite(r.ref_length_m) &&
+         std::isfinite(r.est_length_m) && std::isfinite(r.duration_s);
 }
 
 }  // namespace
@@ -93,6 +110,11 @@ EvalResult Evaluate(const Trajectory& ref, const Trajectory& est, const EvalConf
   result.ref_length_m = PathLength(result.ref_matched);
   result.est_length_m = PathLength(result.est_aligned);
   result.duration_s = result.ref_matched.back().t_s - result.ref_matched.front().t_s;
+  if (!FiguresFinite(result)) {
+    return Invalid(result,
+                   "the errors overflow (a figure is not finite): positions or stamps too large "
+                   "to compare");
+  }
   result.valid = true;
   return result;
 }

@@ -111,7 +111,10 @@ std::vector<double> RotationErrorsDeg(const Trajectory& ref, const Trajectory& e
 std::vector<std::pair<std::size_t, std::size_t>> RpePairs(const Trajectory& poses,
                                                           const RpeConfig& config) {
   if (config.unit == RpeUnit::kFrames) {
-    const double delta = std::max(0.0, std::round(config.delta));
+    const double delta = std::round(config.delta);
+    // No pair when delta is below one frame or reaches past the last pose (also keeps the cast
+    // to an index in range for any delta).
+    if (!(delta >= 1.0 && delta < static_cast<double>(poses.size()))) return {};
     return PairsByIndex(poses.size(), static_cast<std::size_t>(delta), config.all_pairs);
   }
   if (!(config.delta > 0.0) || poses.size() < 2) return {};

@@ -113,6 +113,27 @@ TEST(Evaluate, TooFewAssociatedPosesIsAStatusWithAReason) {
   EXPECT_NE(r.reason.find("at least 2"), std::string::npos);
 }
 
+TEST(Evaluate, FiguresThatOverflowAreAStatusNotASuccess) {
+  const Trajectory ref = SyntheticLoop(20);
+  Trajectory est = ref;
+  est[3].pose = Pose(est[3].pose.quaternion(), Eigen::Vector3d(1e300, 0, 0));
+  EvalConfig config;
+  config.alignment = AlignmentMode::kNone;
+  const EvalResult r = Evaluate(ref, est, config);
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.reason.find("not finite"), std::string::npos) << r.reason;
+}
+
+TEST(Evaluate, NoRpePairIsCountZero) {
+  const Trajectory ref = SyntheticLoop(20);
+  EvalConfig config;
+  config.rpe.delta = 1e18;
+  const EvalResult r = Evaluate(ref, ref, config);
+  ASSERT_TRUE(r.valid) << r.reason;
+  EXPECT_EQ(r.rpe.trans.count, 0u);
+  EXPECT_NE(ToJson(r, "est").find("\"trans_rmse\": null"), std::string::npos);
+}
+
 TEST(Evaluate, IndexAssociationIgnoresStamps) {
   const Trajectory ref = SyntheticLoop(30);
   Trajectory est = ref;

@@ -53,6 +53,23 @@ TEST(RpePairs, FramesConsecutiveAndAll) {
   EXPECT_EQ(RpePairs(t, config), (Pairs{{0, 2}, {1, 3}, {2, 4}, {3, 5}, {4, 6}}));
 }
 
+TEST(RpePairs, NoPairWhenDeltaIsBelowOneFrameOrBeyondTheLastPose) {
+  const Trajectory t = Line({0, 1, 2, 3});
+  RpeConfig config;
+  for (const double delta : {0.4, 4.0, 1e18, 1e300}) {
+    config.delta = delta;
+    EXPECT_TRUE(RpePairs(t, config).empty()) << delta;
+    config.all_pairs = true;
+    EXPECT_TRUE(RpePairs(t, config).empty()) << delta;
+    config.all_pairs = false;
+  }
+  config.delta = 3.0;
+  EXPECT_EQ(RpePairs(t, config), (Pairs{{0, 3}}));
+  config.unit = RpeUnit::kMetres;
+  config.delta = 1e18;
+  EXPECT_TRUE(RpePairs(t, config).empty());
+}
+
 TEST(RpePairs, MetresConsecutiveStartsWhereThePathFirstReachesDelta) {
   // evo's filter_pairs_by_path: ids where the path since the previous id reaches delta.
   const Trajectory t = Line({0, 0.6, 1.2, 1.8, 2.4, 3.0, 3.6});
