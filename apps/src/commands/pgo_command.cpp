@@ -1,7 +1,11 @@
 // `furrow pgo IN.g2o -o OUT.g2o`: reads a g2o pose graph, optimises it with furrow::backend
 // (chordal initialisation, Levenberg-Marquardt with SuiteSparse), writes the result atomically and
 // prints vertices, edges, costs, iterations, time, and the repaired/rejected counts, or one JSON
-// object with --json. Bad input (unreadable or malformed file) throws InputError naming the line.
+// object with --json. Bad input (unreadable or malformed file, absurd values) throws InputError
+// naming the line; a diverged solution is an error too, and nothing is written. SIGINT/SIGTERM
+// during the write remove the temporary (temp_files.hpp): OUT is the old file or the whole new one.
+#include <glog/logging.h>
+
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -9,10 +13,13 @@
 #include <string>
 
 #include "commands/commands.hpp"
+#include "commands/numeric_options.hpp"
 #include "furrow/backend/backend.hpp"
 #include "furrow/backend/g2o.hpp"
+#include "furrow/core/errors.hpp"
 #include "furrow/core/format.hpp"
 #include "furrow/core/json.hpp"
+#include "furrow/core/temp_files.hpp"
 
 namespace furrow::apps::cli {
 namespace {
@@ -30,6 +37,12 @@ struct PgoArgs {
 // rejection, huber/cauchy = a robust loss on the loop edges. Its names: the backend's losses and
 // pgo's own kGnc.
 constexpr const char* kGnc = "gnc";
+
+// Bounds of the numeric options: far beyond any use, short of overflow or runaway work.
+constexpr double kMaxRobustScale = 1e6;  // sigmas
+constexpr double kMaxLoopChi2 = 1e12;
+constexpr double kMaxIterations = 1e6;
+constexpr double kMaxThreads = 256;
 
 backend::BackendConfig Config(const PgoArgs& args) {
   backend::BackendConfig config = args.config;
@@ -110,11 +123,32 @@ void PrintText(const PgoArgs& args, const PoseGraph& graph, const backend::Summa
   std::printf("wrote %s\n", args.output.c_str());
 }
 
+// Ceres logs through glog (warnings and errors of the minimizer, on stderr); pgo's own lines are
+// the only ones it prints: its result, or one error line.
+void SilenceSolverLog() {
+  FLAGS_minloglevel = google::GLOG_FATAL;
+}
+
+// A solution that is not finite is never written nor reported as a success.
+void CheckFinite(const PgoArgs& args, const PoseGraph& graph, const backend::Summary& s) {
+  bool finite = std::isfinite(s.final_cost);
+  for (const auto& [id, node] : graph.nodes)
+    finite = finite && node.T_w_k.IsFinite();
+  if (!finite) {
+    throw InputError(
+        args.input, "",
+        "the optimisation diverged (final cost " + Shortest(s.final_cost) + "); nothing written");
+  }
+}
+
 int Run(const PgoArgs& args) {
+  InstallTempFileCleanup();
+  SilenceSolverLog();
   const backend::BackendConfig config = Config(args);
   PoseGraph graph = backend::ReadG2o(args.input);
   const backend::Summary summary = backend::Optimize(graph, config);
-  backend::WriteG2o(args.output, graph);
+  CheckFinite(args, graph, summary);
+  WriteFileAtomicGuarded(args.output, backend::FormatG2o(graph));
   if (args.json) {
     std::cout << Json(args, graph, summary) << "\n";
   } else {
@@ -143,20 +177,20 @@ Runner AddPgoCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--robust-scale", args->config.loop_loss_scale,
                   "huber/cauchy scale, whitened residual units (sigmas)")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive(kMaxRobustScale))
       ->capture_default_str();
   sub->add_option("--loop-chi2", args->loop_chi2,
                   "gnc: threshold on a loop's squared whitened residual (default chi-square "
                   "99 %: " +
                       Shortest(args->config.loop_chi2_3d) + " in 3D, " +
                       Shortest(args->config.loop_chi2_2d) + " in 2D)")
-      ->check(CLI::PositiveNumber);
+      ->check(FinitePositive(kMaxLoopChi2));
   sub->add_option("--max-iterations", args->config.max_iterations,
                   "Levenberg-Marquardt iterations of the final solve at most")
-      ->check(CLI::NonNegativeNumber)
+      ->check(FiniteIn(0, kMaxIterations))
       ->capture_default_str();
   sub->add_option("--threads", args->config.num_threads, "Ceres threads")
-      ->check(CLI::PositiveNumber)
+      ->check(FiniteIn(1, kMaxThreads))
       ->capture_default_str();
   sub->add_flag("--json", args->json, "print one JSON object instead of text");
   return [args]() { return Run(*args); };
