@@ -38,3 +38,22 @@ furrow_cli_test(eval_missing_file 2 ARGS eval /nonexistent/ref.txt ${EVAL_FIXTUR
   ERR "/nonexistent/ref.txt" ERR_LINES 1)
 furrow_cli_test(eval_bad_alignment 2 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
   ${EVAL_FIXTURES}/eval_ref.tum --align bogus ERR "--align" ERR_LINES 1)
+
+# Absurd values (issue 19): one line with the file and line, exit 2, no NaN/inf figures.
+furrow_cli_test(eval_quaternion_not_unit 2 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
+  ${EVAL_FIXTURES}/eval_quat_huge.tum
+  ERR "eval_quat_huge.tum:line 2: quaternion norm 1e\\+300 is not 1" ERR_LINES 1)
+furrow_cli_test(eval_position_absurd 2 ARGS eval ${EVAL_FIXTURES}/eval_far.tum
+  ${EVAL_FIXTURES}/eval_ref.tum ERR "eval_far.tum:line 2: position 1e\\+308 m .*is beyond"
+  ERR_LINES 1)
+# No pair --rpe-delta apart: the RPE says n/a (table) or count 0 and null (JSON), never 0.
+furrow_cli_test(eval_rpe_no_pairs 0 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
+  ${EVAL_FIXTURES}/eval_ref.tum --rpe-delta 1e18 OUT "\\|      n/a      n/a \\|" ERR_LINES 0)
+furrow_cli_test(eval_rpe_no_pairs_json 0 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
+  ${EVAL_FIXTURES}/eval_ref.tum --rpe-delta 1e18 --json
+  OUT "\"count\": 0,\n +\"trans_rmse\": null," ERR_LINES 0)
+foreach(option max-dt offset rpe-delta)
+  furrow_cli_test(eval_${option}_nan 2 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
+    ${EVAL_FIXTURES}/eval_ref.tum --${option} nan ERR "--${option}: must be a finite number"
+    ERR_LINES 1)
+endforeach()

@@ -11,9 +11,10 @@
 #include <memory>
 
 #include "commands/commands.hpp"
-#include "furrow/core/atomic_file.hpp"
+#include "commands/numeric_options.hpp"
 #include "furrow/core/errors.hpp"
 #include "furrow/core/stopwatch.hpp"
+#include "furrow/core/temp_files.hpp"
 #include "furrow/datasets/trajectory_io.hpp"
 #include "furrow/eval/eval.hpp"
 #include "furrow/eval/json.hpp"
@@ -21,6 +22,9 @@
 
 namespace furrow::apps::cli {
 namespace {
+
+// Largest |--offset|: beyond the epoch stamps of any recording (2e9 s is the year 2033).
+constexpr double kMaxOffsetS = 1e10;
 
 struct EvalArgs {
   std::string ref;
@@ -170,10 +174,14 @@ void PrintTable(const Input& ref, const std::vector<Row>& rows, double ms) {
   for (const Row& row : rows) {
     const eval::EvalResult& r = row.result;
     const std::string dropped = std::to_string(r.ref_dropped) + "/" + std::to_string(r.est_dropped);
-    std::printf("%-*s %7zu %9s %7.4f | %7.5f %7.5f %7.5f %7.5f %7.5f %7.5f | %8.4f | %8.5f %8.4f |",
-                w, row.name.c_str(), r.matched, dropped.c_str(), r.alignment.scale, r.ate.rmse,
-                r.ate.mean, r.ate.median, r.ate.std, r.ate.min, r.ate.max, r.ate_rot_deg.rmse,
-                r.rpe.trans.rmse, r.rpe.rot_deg.rmse);
+    std::printf("%-*s %7zu %9s %7.4f | %7.5f %7.5f %7.5f %7.5f %7.5f %7.5f | %8.4f |", w,
+                row.name.c_str(), r.matched, dropped.c_str(), r.alignment.scale, r.ate.rmse,
+                r.ate.mean, r.ate.median, r.ate.std, r.ate.min, r.ate.max, r.ate_rot_deg.rmse);
+    if (r.rpe.trans.count > 0) {
+      std::printf(" %8.5f %8.4f |", r.rpe.trans.rmse, r.rpe.rot_deg.rmse);
+    } else {
+      std::printf(" %8s %8s |", "n/a", "n/a");  // no pair at this --rpe-delta
+    }
     if (r.kitti) {
       std::printf(" %8.4f %8.4f |", r.kitti->t_err_pct, r.kitti->r_err_deg_per_100m);
     } else {
@@ -182,7 +190,8 @@ void PrintTable(const Input& ref, const std::vector<Row>& rows, double ms) {
     std::printf(" %8.2f\n", r.ref_length_m);
   }
   std::printf(
-      "\ndropped = reference/estimate poses without a partner; KITTI drift needs >= 100 m\n");
+      "\ndropped = reference/estimate poses without a partner; KITTI drift needs >= 100 m; RPE "
+      "n/a: no pose pair --rpe-delta apart\n");
   std::printf("evaluated %zu estimate%s in %.1f ms\n", rows.size(), rows.size() == 1 ? "" : "s",
               ms);
 }
@@ -229,7 +238,7 @@ void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>
       estimate.error_m.push_back(e.trans_m);
     plot.estimates.push_back(std::move(estimate));
   }
-  WriteFileAtomic(path, report::RenderTrajectoryPlot(plot));
+  WriteFileAtomicGuarded(path, report::RenderTrajectoryPlot(plot));
 }
 
 void CheckArgs(const EvalArgs& args) {
@@ -242,6 +251,7 @@ void CheckArgs(const EvalArgs& args) {
 }
 
 int RunEval(const EvalArgs& args) {
+  InstallTempFileCleanup();
   CheckArgs(args);
   const Input ref = ReadInput(args.ref, args, args.ref_times);
   std::vector<Row> rows;
@@ -256,7 +266,7 @@ int RunEval(const EvalArgs& args) {
     CheckResult(row.result, ref, est, row.config);
     rows.push_back(std::move(row));
   }
-  if (!args.json_out.empty()) WriteFileAtomic(args.json_out, JsonDocument(rows));
+  if (!args.json_out.empty()) WriteFileAtomicGuarded(args.json_out, JsonDocument(rows));
   if (!args.plot.empty()) WritePlot(args.plot, ref, rows, args.plane);
   if (args.json) {
     std::cout << JsonDocument(rows);
@@ -294,16 +304,17 @@ Runner AddEvalCommand(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "time", "index"}))
       ->capture_default_str();
   sub->add_option("--max-dt", args->max_dt_s, "Largest stamp difference of a pair, s")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive())
       ->capture_default_str();
   sub->add_option("--offset", args->offset_s, "Added to the estimates' stamps before pairing, s")
+      ->check(FiniteIn(-kMaxOffsetS, kMaxOffsetS))
       ->capture_default_str();
   sub->add_option("--align", args->align,
                   "Alignment: none, se3 (Umeyama), sim3 (with scale), origin (first pose), "
                   "posyaw (translation + yaw about the --plane normal)")
       ->capture_default_str();
   sub->add_option("--rpe-delta", args->rpe_delta, "RPE pair spacing, in --rpe-unit")
-      ->check(CLI::PositiveNumber)
+      ->check(FinitePositive())
       ->capture_default_str();
   sub->add_option("--rpe-unit", args->rpe_unit, "RPE delta unit: frames, or m of travelled path")
       ->check(CLI::IsMember({"frames", "m"}))
