@@ -34,3 +34,8 @@ furrow_cli_test(vocab_info_bad_text 2 ARGS vocab info ${PROJECT_SOURCE_DIR}/voca
   ERR "README.md:line 1: header must be 4 integers")
 furrow_cli_test(vocab_bad_extension 2 ARGS vocab convert /nonexistent.fvoc ${VOCAB_OUT}/v.bin
   ERR "unknown vocabulary format")
+# Numeric options are finite and in range (issue 19): one line naming the option, exit 2.
+furrow_cli_test(vocab_train_zero_images 2 ARGS vocab train tests -o ${CMAKE_CURRENT_BINARY_DIR}/v0.fvoc
+  --max-images 0 ERR "--max-images: must be in" ERR_LINES 1)
+furrow_cli_test(vocab_train_threads_nan 2 ARGS vocab train tests -o ${CMAKE_CURRENT_BINARY_DIR}/v0.fvoc
+  --threads nan ERR "--threads: must be a finite number" ERR_LINES 1)

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "commands/commands.hpp"
+#include "commands/numeric_options.hpp"
 #include "furrow/core/errors.hpp"
 #include "furrow/core/progress.hpp"
 #include "furrow/core/stopwatch.hpp"
@@ -22,6 +23,10 @@
 
 namespace furrow::apps::cli {
 namespace {
+
+// Bounds of the numeric options (numeric_options.hpp): at least one image, threads a machine has.
+constexpr double kMaxVocabImages = 1e7;
+constexpr double kMaxVocabThreads = 256;
 
 namespace fs = std::filesystem;
 using vocab::Descriptors;
@@ -347,6 +352,7 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
       ->capture_default_str();
   t->add_option("--max-images", train->max_images,
                 "Images used, shared evenly over the inputs (a small input gives all it has)")
+      ->check(FiniteIn(1, kMaxVocabImages))
       ->capture_default_str();
   t->add_option("--max-features", train->max_features, "ORB features per image")
       ->check(CLI::PositiveNumber)
@@ -359,6 +365,7 @@ void AddTrain(CLI::App* sub, const std::shared_ptr<TrainArgs>& train,
       ->capture_default_str();
   t->add_option("--threads", train->training.threads,
                 "Worker threads (0: all cores); never changes the result")
+      ->check(FiniteIn(0, kMaxVocabThreads))
       ->capture_default_str();
   t->add_option("--seeding", train->seeding, "k-means seeding: kmeans++ (D^2) or dbow2 (D)")
       ->capture_default_str();
@@ -390,7 +397,9 @@ void AddInfo(CLI::App* sub, const std::shared_ptr<InfoArgs>& info,
       "--from", info->from,
       "Its format, " + Alternatives(vocab::kVocabFormatNames) + "; default: by extension");
   i->add_option("--log", info->log, "A log or image folder to compute word-usage statistics on");
-  i->add_option("--max-images", info->max_images, "Images of --log used")->capture_default_str();
+  i->add_option("--max-images", info->max_images, "Images of --log used")
+      ->check(FiniteIn(1, kMaxVocabImages))
+      ->capture_default_str();
   i->add_option("--max-features", info->max_features, "ORB features per image")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
