@@ -1,8 +1,9 @@
 // `furrow eval REF EST [EST...]`: reads the trajectories (TUM, KITTI, EuRoC csv; detected from
 // content unless --format), evaluates each estimate against REF with furrow::eval, and prints
 // one table row per estimate, or JSON (--json on stdout, --json-out FILE), and an SVG plot from
-// above (--plot FILE.svg). Bad input (unreadable files, lengths that cannot pair, no common
-// stamps, a single pose) throws InputError naming the file; main prints it and exits 2.
+// above (--plot FILE.svg); RPE columns say n/a when no pose pair is --rpe-delta apart. Bad input
+// (unreadable files, absurd values, lengths that cannot pair, no common stamps, a single pose,
+// figures that are not finite) throws InputError naming the file; main prints it and exits 2.
 #include <algorithm>
 #include <array>
 #include <cmath>
