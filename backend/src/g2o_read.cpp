@@ -34,7 +34,6 @@ class LineParser {
   // A vertex (or offset) id in 0..kMaxG2oId, the range of g2o's own int ids.
   std::int64_t Id(const char* what = "vertex id") {
     Skip();
-    const char* start = p_;
     char* end = nullptr;
     errno = 0;
     const long long v = std::strtoll(p_, &end, 10);
@@ -43,7 +42,6 @@ class LineParser {
                        : std::string("expected an integer ") + what + ", got '" + Token() + "'");
     }
     if (errno == ERANGE || v < 0 || v > kMaxG2oId) {
-      p_ = start;
       Fail(std::string(what) + " " + Token() + " is out of range (0.." + std::to_string(kMaxG2oId) +
            ")");
     }
