@@ -15,7 +15,7 @@ target_link_libraries(furrow PRIVATE furrow_config furrow_report furrow_slam fur
                                      furrow_eval furrow_vocab furrow_backend furrow_sim
                                      furrow_frontend furrow_loop furrow_calibration
                                      CLI11::CLI11 opencv_features2d opencv_imgcodecs
-                                     glog::glog)  # `furrow pgo` silences Ceres' log
+                                     glog::glog)  # main silences Ceres' log
 furrow_target_settings(furrow)
 if(FURROW_PCH)  # CLI11 is header-only and the heaviest header of every command
   target_precompile_headers(furrow PRIVATE <CLI/CLI.hpp> <opencv2/core.hpp> <Eigen/Core> <string>

@@ -2,7 +2,9 @@
 // Bad input anywhere below is an exception; it is caught here once, printed as one line, and
 // the process exits with code 2. Internal errors (bugs) exit with code 4; a missed target of
 // `furrow run` (--max-ate, ...) is the command's own exit code 3 (commands.hpp: ExitCode).
+#include <glog/logging.h>
 #include <CLI/CLI.hpp>
+
 #include <iostream>
 #include <map>
 #include <opencv2/core.hpp>
@@ -60,6 +62,9 @@ int main(int argc, char** argv) {
   }
 
   try {
+    // Ceres logs through glog (the minimizer's warnings, on stderr): furrow's own lines are the
+    // only ones a command prints, its result or one error line (run, demo and pgo solve).
+    FLAGS_minloglevel = google::GLOG_FATAL;
     cv::setNumThreads(0);  // threading, if any, is the pipeline's own, never OpenCV's pool
     return Dispatch(app, runners);
   } catch (const furrow::Interrupted& e) {

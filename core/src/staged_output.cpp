@@ -61,11 +61,18 @@ InterruptGuard::InterruptGuard() {
   g_received_signal = 0;
   Install(SIGINT, &old_int_);
   Install(SIGTERM, &old_term_);
+  // A file size limit (ulimit -f) is then a write error that the writers report and clean up,
+  // not a kill that leaves the staging folder behind.
+  struct sigaction ignore {};
+  ignore.sa_handler = SIG_IGN;
+  sigemptyset(&ignore.sa_mask);
+  sigaction(SIGXFSZ, &ignore, &old_xfsz_);
 }
 
 InterruptGuard::~InterruptGuard() {
   sigaction(SIGINT, &old_int_, nullptr);
   sigaction(SIGTERM, &old_term_, nullptr);
+  sigaction(SIGXFSZ, &old_xfsz_, nullptr);
 }
 
 int InterruptGuard::Received() {

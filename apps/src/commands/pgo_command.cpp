@@ -4,7 +4,6 @@
 // object with --json. Bad input (unreadable or malformed file, absurd values) throws InputError
 // naming the line; a diverged solution is an error too, and nothing is written. SIGINT/SIGTERM
 // during the write remove the temporary (temp_files.hpp): OUT is the old file or the whole new one.
-#include <glog/logging.h>
 
 #include <cmath>
 #include <cstdio>
@@ -123,12 +122,6 @@ void PrintText(const PgoArgs& args, const PoseGraph& graph, const backend::Summa
   std::printf("wrote %s\n", args.output.c_str());
 }
 
-// Ceres logs through glog (warnings and errors of the minimizer, on stderr); pgo's own lines are
-// the only ones it prints: its result, or one error line.
-void SilenceSolverLog() {
-  FLAGS_minloglevel = google::GLOG_FATAL;
-}
-
 // A solution that is not finite is never written nor reported as a success.
 void CheckFinite(const PgoArgs& args, const PoseGraph& graph, const backend::Summary& s) {
   bool finite = std::isfinite(s.final_cost);
@@ -143,7 +136,6 @@ void CheckFinite(const PgoArgs& args, const PoseGraph& graph, const backend::Sum
 
 int Run(const PgoArgs& args) {
   InstallTempFileCleanup();
-  SilenceSolverLog();
   const backend::BackendConfig config = Config(args);
   PoseGraph graph = backend::ReadG2o(args.input);
   const backend::Summary summary = backend::Optimize(graph, config);

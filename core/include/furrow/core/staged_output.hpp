@@ -25,7 +25,9 @@ class Interrupted : public std::runtime_error {
   int signal_;
 };
 
-/// Installs the SIGINT/SIGTERM handlers while alive (restoring the previous ones after).
+/// Installs the SIGINT/SIGTERM handlers and ignores SIGXFSZ while alive (restoring the previous
+/// dispositions after). `furrow pgo` and `eval` use temp_files.hpp instead: they write one file
+/// each, where removing the registered temporary in the handler is enough.
 class InterruptGuard {
  public:
   InterruptGuard();
@@ -40,6 +42,7 @@ class InterruptGuard {
  private:
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
+  struct sigaction old_xfsz_ {};
 };
 
 class StagedOutput {
