@@ -15,6 +15,16 @@ function(furrow_target_settings target)
                                              -fno-sanitize-recover=all -O1 -g1)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
+  if(FURROW_FUZZ)
+    # Coverage for libFuzzer and the sanitizers in every library a fuzz target uses; the targets
+    # themselves add -fsanitize=fuzzer at link time (fuzz/CMakeLists.txt). Warnings that only
+    # clang gives (-Wdouble-promotion on float arguments) are shown but do not stop this build:
+    # the gcc builds are the ones that keep the code free of warnings.
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                             -fno-sanitize-recover=all -fno-omit-frame-pointer
+                                             -Wno-error)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
 endfunction()
 
 # Precompiled headers: the third-party headers every test parses (GoogleTest, Eigen, OpenCV core)

@@ -1,0 +1,92 @@
+# Fuzz targets, one per parser (README "Fuzzing"): fuzz/<target>.cpp defines
+# LLVMFuzzerTestOneInput. With -DFURROW_FUZZ=ON (clang) each is an executable furrow_fuzz_<target>
+# linked with libFuzzer (./furrow.sh fuzz builds and runs them: target furrow_fuzz_targets).
+# Otherwise all are linked into one executable with our own driver replay_main.cpp (one link
+# instead of one per target), and each target is a unit test: its seeds (corpus/<target>/), its
+# regressions (regressions/<target>/, *.pending skipped) and 2 s of mutations.
+set(FURROW_FUZZ_TARGETS
+    g2o trajectory_tum trajectory_kitti trajectory_euroc times config
+    vocab_text vocab_yaml vocab_binary vocab_dbow3 vocab_gzip
+    calib_furrow calib_kitti calib_kitti_raw calib_euroc calib_ros image oxts)
+if(FURROW_HAVE_ROSBAG)
+  list(APPEND FURROW_FUZZ_TARGETS rosbag camera_info)
+endif()
+
+add_library(furrow_fuzz_support STATIC fuzz_support.cpp drive_fixture.cpp)
+# datasets/src: the readers' internals the targets call (LoadCameraFile, LoadGray, bag::Decode).
+target_include_directories(furrow_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                                                      ${PROJECT_SOURCE_DIR}/datasets/src)
+target_link_libraries(furrow_fuzz_support PUBLIC furrow_core PRIVATE opencv_imgcodecs)
+furrow_target_settings(furrow_fuzz_support)
+
+# The libraries each target calls (so that a target builds without the ones it does not use).
+function(furrow_fuzz_deps target)
+  if(target STREQUAL "g2o")
+    set(deps furrow_backend)
+  elseif(target MATCHES "^vocab_")
+    set(deps furrow_vocab)
+  elseif(target STREQUAL "config")
+    set(deps furrow_config)
+  elseif(target MATCHES "^(rosbag|camera_info)$")
+    set(deps furrow_datasets furrow_calibration furrow_rosbag_deps)
+  else()
+    set(deps furrow_datasets furrow_calibration opencv_imgcodecs)
+  endif()
+  set(deps ${deps} PARENT_SCOPE)
+endfunction()
+
+if(FURROW_FUZZ)
+  add_custom_target(furrow_fuzz_targets)
+  foreach(target IN LISTS FURROW_FUZZ_TARGETS)
+    add_executable(furrow_fuzz_${target} ${target}.cpp)
+    furrow_fuzz_deps(${target})
+    target_link_libraries(furrow_fuzz_${target} PRIVATE furrow_fuzz_support ${deps})
+    furrow_target_settings(furrow_fuzz_${target})
+    target_link_options(furrow_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(furrow_fuzz_targets furrow_fuzz_${target})
+  endforeach()
+  return()
+endif()
+
+if(NOT FURROW_BUILD_TESTS)
+  return()
+endif()
+set(entries "")
+set(sources "")
+foreach(target IN LISTS FURROW_FUZZ_TARGETS)
+  string(APPEND entries "FURROW_FUZZ_TARGET(${target})\n")
+  list(APPEND sources ${target}.cpp)
+  set_source_files_properties(${target}.cpp PROPERTIES
+    COMPILE_DEFINITIONS LLVMFuzzerTestOneInput=FurrowFuzz_${target})
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.inc.new "${entries}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.inc.new
+               ${CMAKE_CURRENT_BINARY_DIR}/fuzz_targets.inc COPYONLY)  # rewritten only on change
+add_executable(furrow_fuzz_replay replay_main.cpp ${sources})
+target_include_directories(furrow_fuzz_replay PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(furrow_fuzz_replay PRIVATE furrow_fuzz_support furrow_datasets
+                                                 furrow_calibration furrow_config furrow_backend
+                                                 furrow_vocab opencv_imgcodecs)
+if(FURROW_HAVE_ROSBAG)
+  target_link_libraries(furrow_fuzz_replay PRIVATE furrow_rosbag_deps)
+endif()
+furrow_test_settings(furrow_fuzz_replay)
+foreach(target IN LISTS FURROW_FUZZ_TARGETS)
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  endif()
+  add_test(NAME fuzz_${target}
+           COMMAND furrow_fuzz_replay ${target} ${inputs} --mutate-s 2 --seed 1
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS unit)
+endforeach()
+
+# The binary seeds of corpus/ (vocabularies, images, bags), written with furrow's own writers.
+add_executable(furrow_fuzz_make_corpus EXCLUDE_FROM_ALL make_corpus.cpp)
+target_link_libraries(furrow_fuzz_make_corpus PRIVATE furrow_vocab opencv_imgcodecs)
+if(FURROW_HAVE_ROSBAG)
+  target_link_libraries(furrow_fuzz_make_corpus PRIVATE furrow_bag_writer furrow_rosbag_deps)
+  target_compile_definitions(furrow_fuzz_make_corpus PRIVATE FURROW_FUZZ_WITH_BAGS)
+endif()
+furrow_test_settings(furrow_fuzz_make_corpus)
