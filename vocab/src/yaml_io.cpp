@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <stdexcept>
 
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
@@ -164,6 +165,8 @@ Vocabulary ReadYamlVocabulary(const std::string& path) {
     while (!why.empty() && why.back() == ' ')
       why.pop_back();
     FailAtKey(path, "", "not a readable YAML/XML file: " + why);
+  } catch (const std::length_error&) {  // OpenCV's parser on some malformed quoted strings
+    FailAtKey(path, "", "not a readable YAML/XML file: a malformed string");
   }
   const cv::FileNode v = fs["vocabulary"];
   if (v.empty() || !v.isMap()) FailAtKey(path, "vocabulary", "missing");
