@@ -22,7 +22,12 @@ bool IsImageName(const fs::path& p) {
 cv::Mat ReadGray(const std::string& path) {
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw InputError(path, "", "image file does not exist");
-  cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
+  } catch (const cv::Exception& e) {  // e.g. a header whose size exceeds OpenCV's limits
+    throw InputError(path, "", "unreadable image: " + e.err);
+  }
   if (image.empty()) throw InputError(path, "", "unreadable or empty image");
   return image;
 }
