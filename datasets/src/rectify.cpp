@@ -9,6 +9,22 @@ namespace furrow::datasets::detail {
 namespace {
 
 constexpr double kMinBaselineM = 1e-6;
+// Rectification maps take 12 bytes a pixel for the pair: image sizes beyond any camera's are
+// refused before the maps are allocated (found by fuzz/: a CameraInfo of 65536 x 65536).
+constexpr int kMaxImageSide = 16384;
+constexpr long long kMaxImagePixels = 1LL << 26;
+
+void RequirePlausibleSize(const cv::Size& size, const std::string& file, const std::string& where) {
+  if (size.width <= 0 || size.height <= 0) {
+    throw InputError(file, where, "image size " + SizeText(size) + " must be positive");
+  }
+  if (size.width > kMaxImageSide || size.height > kMaxImageSide ||
+      static_cast<long long>(size.width) * size.height > kMaxImagePixels) {
+    throw InputError(file, where,
+                     "image size " + SizeText(size) +
+                         " is beyond any camera's (at most 16384 a side and 2^26 pixels)");
+  }
+}
 
 cv::Mat IntrinsicMatrix(const config::PinholeCamera& cam) {
   return (cv::Mat_<double>(3, 3) << cam.fu, 0.0, cam.cu, 0.0, cam.fv, cam.cv, 0.0, 0.0, 1.0);
@@ -204,6 +220,7 @@ StereoSetup RectifyRig(const config::RawStereoRig& rig, double alpha, const std:
     throw InputError(file, "key " + key, "zero baseline: both cameras are at the same place");
   }
   const cv::Size size(rig.width, rig.height);
+  RequirePlausibleSize(size, file, "");
   const cv::Mat K1 = IntrinsicMatrix(rig.left), K2 = IntrinsicMatrix(rig.right);
   const cv::Mat D1 = DistortionVector(rig.left, file), D2 = DistortionVector(rig.right, file);
   cv::Mat R, T, R1, R2, P1, P2, Q;
@@ -230,7 +247,9 @@ StereoSetup RectifyFromRos(const config::RosStereoCalibration& calib, const std:
                      "image size " + SizeText(cv::Size(calib.right.width, calib.right.height)) +
                          " differs from the left camera's " + SizeText(size));
   }
+  RequirePlausibleSize(size, file, left_where);
   if (rectified_size.empty()) rectified_size = size;
+  RequirePlausibleSize(rectified_size, file, left_where);
   const RosCamera left = CheckRosCamera(calib.left, file, left_where);
   const RosCamera right = CheckRosCamera(calib.right, file, right_where);
   StereoSetup setup;
