@@ -152,22 +152,8 @@ void CheckWords(const cv::FileNode& words, const std::string& name, const Vocabu
   }
 }
 
-}  // namespace
-
-Vocabulary ReadYamlVocabulary(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ)) FailAtKey(path, "", "cannot open");
-  } catch (const cv::Exception& e) {
-    std::string why = e.msg;  // one line: OpenCV ends its message with a newline
-    for (char& c : why)
-      c = c == '\n' ? ' ' : c;
-    while (!why.empty() && why.back() == ' ')
-      why.pop_back();
-    FailAtKey(path, "", "not a readable YAML/XML file: " + why);
-  } catch (const std::length_error&) {  // OpenCV's parser on some malformed quoted strings
-    FailAtKey(path, "", "not a readable YAML/XML file: a malformed string");
-  }
+/// The vocabulary of an opened file (the `vocabulary` node); InputError naming the key.
+Vocabulary ReadOpened(const cv::FileStorage& fs, const std::string& path) {
   const cv::FileNode v = fs["vocabulary"];
   if (v.empty() || !v.isMap()) FailAtKey(path, "vocabulary", "missing");
   VocabularyNodes t;
@@ -188,6 +174,29 @@ Vocabulary ReadYamlVocabulary(const std::string& path) {
   }
   CheckWords(v["words"], path, t);
   return Vocabulary(std::move(t));
+}
+
+}  // namespace
+
+Vocabulary ReadYamlVocabulary(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    if (!fs.open(path, cv::FileStorage::READ)) FailAtKey(path, "", "cannot open");
+  } catch (const cv::Exception& e) {
+    std::string why = e.msg;  // one line: OpenCV ends its message with a newline
+    for (char& c : why)
+      c = c == '\n' ? ' ' : c;
+    while (!why.empty() && why.back() == ' ')
+      why.pop_back();
+    FailAtKey(path, "", "not a readable YAML/XML file: " + why);
+  } catch (const std::length_error&) {  // OpenCV's parser on some malformed quoted strings
+    FailAtKey(path, "", "not a readable YAML/XML file: a malformed string");
+  }
+  try {
+    return ReadOpened(fs, path);
+  } catch (const cv::Exception& e) {  // OpenCV's accessors assert on some trees (a root no map)
+    FailAtKey(path, "", "not a vocabulary OpenCV can read: " + e.err);
+  }
 }
 
 void WriteYamlVocabulary(const Vocabulary& voc, const std::string& path) {
