@@ -109,19 +109,23 @@ fuzz_one() {  # fuzz_one TARGET SECONDS: prints one line; returns 1 on a finding
   for f in fuzz/regressions/"$target"/* $(fuzz_shared_seeds "$target"); do
     [ -f "$f" ] && cp "$f" "$run/corpus/"
   done
-  local rc=0
+  local rc=0 start=$SECONDS keep_going=()
+  # FURROW_FUZZ_KEEP_GOING=1: run the whole time past findings (libFuzzer's fork mode), e.g. for
+  # a target with known findings whose fix is pending.
+  [ "${FURROW_FUZZ_KEEP_GOING:-0}" = 1 ] &&
+    keep_going=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
   # -close_fd_mask=2: the libraries' own stderr lines (libpng, OpenCV) are dropped; libFuzzer's
   # and the sanitizers' reports still reach the log.
   "$FUZZ_DIR/fuzz/furrow_fuzz_$target" -max_total_time="$seconds" -max_len="$(fuzz_max_len "$target")" \
     -timeout=10 -rss_limit_mb=2048 -close_fd_mask=2 -print_final_stats=1 \
-    -artifact_prefix="$run/findings/" "$run/corpus" >"$run/log" 2>&1 || rc=$?
-  local execs seconds_run findings
+    -artifact_prefix="$run/findings/" "${keep_going[@]}" "$run/corpus" >"$run/log" 2>&1 || rc=$?
+  local execs seconds_run=$((SECONDS - start)) findings
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$run/log" | tail -1)
-  seconds_run=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$run/log" | tail -1)
+  [ -z "$execs" ] && execs=$(sed -n 's/^#\([0-9]*\).*/\1/p' "$run/log" | tail -1)
   findings=$(find "$run/findings" -type f ! -name 'slow-unit-*' | wc -l)
   [ "$rc" -ne 0 ] && [ "$findings" -eq 0 ] && findings=1  # died without an artifact
   printf '%-18s %10s executions in %4s s, %s finding(s)%s\n' "$target" "${execs:-?}" \
-    "${seconds_run:-$seconds}" "$findings" \
+    "$seconds_run" "$findings" \
     "$([ "$findings" -gt 0 ] && echo ": see $run/log and $run/findings/")"
   [ "$findings" -eq 0 ]
 }
