@@ -101,7 +101,8 @@ foreach(target IN LISTS FURROW_FUZZ_TARGETS)
   add_test(NAME fuzz_${target}
            COMMAND furrow_fuzz_replay ${target} ${inputs} --mutate-s ${mutate_s} --seed 1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(fuzz_${target} PROPERTIES LABELS unit)
+  # A hang is a finding too: fail it in a minute rather than at CTest's 25.
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS unit TIMEOUT 60)
 endforeach()
 
 # The binary seeds of corpus/ (vocabularies, images, bags), written with furrow's own writers.
