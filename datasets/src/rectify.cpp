@@ -10,14 +10,12 @@ namespace {
 
 constexpr double kMinBaselineM = 1e-6;
 // Rectification maps take 12 bytes a pixel for the pair: image sizes beyond any camera's are
-// refused before the maps are allocated (found by fuzz/: a CameraInfo of 65536 x 65536).
+// refused before the maps are allocated (a 100000 x 100000 raw_stereo file: 40 GB of maps).
 constexpr int kMaxImageSide = 16384;
 constexpr long long kMaxImagePixels = 1LL << 26;
 
+/// Non-positive sizes are left to RequireValidCamera.
 void RequirePlausibleSize(const cv::Size& size, const std::string& file, const std::string& where) {
-  if (size.width <= 0 || size.height <= 0) {
-    throw InputError(file, where, "image size " + SizeText(size) + " must be positive");
-  }
   if (size.width > kMaxImageSide || size.height > kMaxImageSide ||
       static_cast<long long>(size.width) * size.height > kMaxImagePixels) {
     throw InputError(file, where,
