@@ -107,7 +107,7 @@ fuzz_one() {  # fuzz_one TARGET SECONDS: prints one line; returns 1 on a finding
   mkdir -p "$run/corpus" "$run/findings"
   cp fuzz/corpus/"$target"/* "$run/corpus/"
   for f in fuzz/regressions/"$target"/* $(fuzz_shared_seeds "$target"); do
-    [ -f "$f" ] && cp "$f" "$run/corpus/"
+    [ -f "$f" ] && [ "${f%.pending}" = "$f" ] && cp "$f" "$run/corpus/"  # not known findings
   done
   local rc=0 start=$SECONDS keep_going=()
   # FURROW_FUZZ_KEEP_GOING=1: run the whole time past findings (libFuzzer's fork mode), e.g. for
