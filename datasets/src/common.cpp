@@ -42,7 +42,12 @@ cv::Mat ReadGray(const std::string& path) {
   if (bytes.empty()) throw InputError(path, "", "unreadable or empty image (0 bytes)");
   const std::string defect = EncodedImageDefect(bytes.data(), bytes.size());
   if (!defect.empty()) throw InputError(path, "", defect);
-  cv::Mat image = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
+  cv::Mat image;
+  try {
+    image = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE | cv::IMREAD_IGNORE_ORIENTATION);
+  } catch (const cv::Exception& e) {  // e.g. a header whose size exceeds OpenCV's limits
+    throw InputError(path, "", "unreadable image: " + e.err);
+  }
   if (image.empty()) throw InputError(path, "", "unreadable or empty image");
   return image;
 }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <stdexcept>
 
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
