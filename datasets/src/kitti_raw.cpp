@@ -94,7 +94,7 @@ std::int64_t ParseDateTime(const std::string& text, const std::string& file, int
   // Nanoseconds since 1970 fit in 64 bits from 1678 to 2262.
   if (year < 1900 || year > 2200) {
     throw InputError(file, detail::LineLocation(line),
-                     "stamp '" + Shown(text) + "' is not between the years 1900 and 2200");
+                     "stamp '" + Excerpt(text) + "' is not between the years 1900 and 2200");
   }
   const std::int64_t days = DaysFromCivil(year, month, day);
   return ((days * 24 + hour) * 60 + minute) * 60 * kNsPerS + second * kNsPerS + fraction_ns;
