@@ -85,9 +85,10 @@ if(FURROW_HAVE_ROSBAG)
   target_link_libraries(furrow_fuzz_replay PRIVATE furrow_rosbag_deps)
 endif()
 furrow_test_settings(furrow_fuzz_replay)
-# The bag reader's mutants reach its known findings within seconds (a message's array length
-# or a record's size taken as is: minutes of allocation; regressions/<target>/*.pending), and
-# datasets/src/bag is being changed elsewhere: until then its targets replay their inputs only.
+# The bag reader's mutants reached its findings within seconds before the bag checker
+# (datasets/src/bag/bag_check.cpp); they are regressions now and pass, and 5 s of mutations pass
+# in Release (2302 bag mutants, 875329 CameraInfo mutants, seed 3). Until a run under ASan has
+# confirmed the same, these two targets replay their inputs only in CI.
 set(replay_only rosbag camera_info)
 foreach(target IN LISTS FURROW_FUZZ_TARGETS)
   set(mutate_s 2)
