@@ -22,16 +22,8 @@ furrow::config::RosCameraCalibration Camera(const std::uint8_t* data, std::size_
   m.md5 = &md5;
   m.data = data;
   m.size = static_cast<std::uint32_t>(size);
-  const auto info = furrow::datasets::bag::Decode<sensor_msgs::CameraInfo>(m, "fuzz.bag");
-  furrow::config::RosCameraCalibration c;
-  c.width = static_cast<int>(info.width);
-  c.height = static_cast<int>(info.height);
-  c.distortion_model = info.distortion_model;
-  c.K.assign(info.K.begin(), info.K.end());
-  c.D.assign(info.D.begin(), info.D.end());
-  c.R.assign(info.R.begin(), info.R.end());
-  c.P.assign(info.P.begin(), info.P.end());
-  return c;
+  return furrow::datasets::bag::CalibrationOf(
+      furrow::datasets::bag::Decode<sensor_msgs::CameraInfo>(m, "fuzz.bag"));
 }
 
 }  // namespace

@@ -134,18 +134,6 @@ cv::Mat DecodeImage(const bag::Message& m, const std::string& path, const std::s
   return GrayOf(bag::Decode<sensor_msgs::Image>(m, path), path, where);
 }
 
-config::RosCameraCalibration CalibrationOf(const sensor_msgs::CameraInfo& info) {
-  config::RosCameraCalibration c;
-  c.width = static_cast<int>(info.width);
-  c.height = static_cast<int>(info.height);
-  c.distortion_model = info.distortion_model;
-  c.K.assign(info.K.begin(), info.K.end());
-  c.D.assign(info.D.begin(), info.D.end());
-  c.R.assign(info.R.begin(), info.R.end());
-  c.P.assign(info.P.begin(), info.P.end());
-  return c;
-}
-
 /// `camera_info` beside an image topic: /a/b/image_raw -> /a/b/camera_info, then /a/camera_info.
 std::string SiblingInfo(const Connections& connections, const std::string& image_topic) {
   std::string base = image_topic;
@@ -451,7 +439,8 @@ std::unique_ptr<Dataset> OpenBag(const std::string& path, const DatasetOptions& 
       throw InputError(path, "topic " + (left_info ? topics.right_info : topics.left_info),
                        "holds no CameraInfo message");
     }
-    config::RosStereoCalibration calibration{CalibrationOf(*left_info), CalibrationOf(*right_info)};
+    config::RosStereoCalibration calibration{bag::CalibrationOf(*left_info),
+                                             bag::CalibrationOf(*right_info)};
     if (RectifiedImages(topics)) {
       // image_proc's convention: image_rect shares the raw camera's CameraInfo, whose P is the
       // rectified camera; K, D and R describe the raw image and do not apply.

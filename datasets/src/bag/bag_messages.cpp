@@ -120,4 +120,16 @@ void RequireWholeMessage(const Message& m, const std::string& type, const std::s
   }
 }
 
+config::RosCameraCalibration CalibrationOf(const sensor_msgs::CameraInfo& info) {
+  config::RosCameraCalibration c;
+  c.width = static_cast<int>(info.width);
+  c.height = static_cast<int>(info.height);
+  c.distortion_model = info.distortion_model;
+  c.K.assign(info.K.begin(), info.K.end());
+  c.D.assign(info.D.begin(), info.D.end());
+  c.R.assign(info.R.begin(), info.R.end());
+  c.P.assign(info.P.begin(), info.P.end());
+  return c;
+}
+
 }  // namespace furrow::datasets::bag

@@ -8,6 +8,7 @@
 
 #include <ros/message_traits.h>
 #include <ros/serialization.h>
+#include <sensor_msgs/CameraInfo.h>
 
 #include <cstdint>
 #include <map>
@@ -16,6 +17,7 @@
 #include <vector>
 
 #include "bag_check.hpp"
+#include "furrow/config/camera_files.hpp"
 #include "furrow/core/errors.hpp"
 
 namespace furrow::datasets::bag {
@@ -94,5 +96,8 @@ T Decode(const Message& m, const std::string& path) {
   }
   return msg;
 }
+
+/// The calibration a CameraInfo message carries: size, distortion model, K, D, R and P.
+config::RosCameraCalibration CalibrationOf(const sensor_msgs::CameraInfo& info);
 
 }  // namespace furrow::datasets::bag
