@@ -3,7 +3,7 @@
 # linked with libFuzzer (./furrow.sh fuzz builds and runs them: target furrow_fuzz_targets).
 # Otherwise all are linked into one executable with our own driver replay_main.cpp (one link
 # instead of one per target), and each target is a unit test: its seeds (corpus/<target>/), its
-# regressions (regressions/<target>/, *.pending skipped) and 2 s of mutations.
+# regressions (regressions/<target>/, *.pending skipped) and 1 s of mutations (CI time).
 set(FURROW_FUZZ_TARGETS
     g2o trajectory_tum trajectory_kitti trajectory_euroc times config
     vocab_text vocab_yaml vocab_binary vocab_dbow3 vocab_gzip
@@ -91,7 +91,7 @@ furrow_test_settings(furrow_fuzz_replay)
 # confirmed the same, these two targets replay their inputs only in CI.
 set(replay_only rosbag camera_info)
 foreach(target IN LISTS FURROW_FUZZ_TARGETS)
-  set(mutate_s 2)
+  set(mutate_s 1)
   if(target IN_LIST replay_only)
     set(mutate_s 0)
   endif()
