@@ -4,8 +4,9 @@
 #                      default field (cached in build/sim-cache), reconstruct it with and without
 #                      loops, write furrow-demo/ (report.html, metrics.json, ...)
 #   ./furrow.sh test   install what is missing (also chromium, for the report's browser test),
-#                      build, run the whole test suite: the e2e tests in Release, then the unit
-#                      tests under ASan + UBSan (Debug, benchmarks not built)
+#                      build, run the whole test suite: the e2e tests in Release (the unit tests
+#                      not built there), then the unit tests under ASan + UBSan (Debug, benchmarks
+#                      not built)
 #   ./furrow.sh build  install what is missing and build Release only
 #   ./furrow.sh fuzz [SECONDS [TARGET...]]
 #                      install clang-14 and libFuzzer, build the fuzz targets of fuzz/ (build-fuzz:
@@ -52,13 +53,16 @@ configure() {  # configure DIR BUILD_TYPE [extra cmake args]
   cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE="$type" "$@" >/dev/null
 }
 
-build_release() {
-  configure "$BUILD_DIR" Release -DFURROW_UNITY=ON
+build_release() {  # build_release [cmake --build args]: everything (tests and benchmarks too)
+  configure "$BUILD_DIR" Release -DFURROW_UNITY=ON -DFURROW_E2E_ONLY=OFF
   cmake --build "$BUILD_DIR" -j "$JOBS" "$@"
 }
 
 run_tests() {
-  build_release
+  # The Release build compiles only what the e2e tests need (and the benchmarks, so that they are
+  # compiled too): the unit tests are compiled once, under the sanitizers.
+  configure "$BUILD_DIR" Release -DFURROW_UNITY=ON -DFURROW_E2E_ONLY=ON
+  cmake --build "$BUILD_DIR" -j "$JOBS"
   # Every test once: the long end-to-end runs optimised, the unit tests under the sanitizers.
   echo "== End-to-end tests (Release)"
   ctest --test-dir "$BUILD_DIR" --output-on-failure -j "$JOBS" -L e2e

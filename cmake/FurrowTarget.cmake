@@ -81,7 +81,8 @@ endfunction()
 # test). Tests run from the repository root so that ../shared/data resolves as the project's docs
 # say. LABEL defaults to `unit`; the sanitizer pass of `./furrow.sh test` runs the
 # `unit` label, so long end-to-end tests (rendering, whole runs) are labelled `e2e`; a sanitizer
-# build does not build them by default and registers none of their tests. PROCESSORS (default 1)
+# build does not build them by default and registers none of their tests (and a build with
+# FURROW_E2E_ONLY likewise skips the `unit` executables). PROCESSORS (default 1)
 # is the number of threads each test of the executable keeps busy (the renderer, the ledger), so
 # that `ctest -j N` never runs more threads than N.
 function(furrow_test name)
@@ -92,8 +93,10 @@ function(furrow_test name)
   if(NOT ARG_PROCESSORS)
     set(ARG_PROCESSORS 1)
   endif()
-  set(skip_e2e FALSE)
+  set(skip_e2e FALSE)  # built only on request, no tests registered
   if(FURROW_SANITIZE AND ARG_LABEL STREQUAL "e2e")
+    set(skip_e2e TRUE)
+  elseif(FURROW_E2E_ONLY AND NOT ARG_LABEL STREQUAL "e2e")
     set(skip_e2e TRUE)
   endif()
   if(skip_e2e)

@@ -48,7 +48,7 @@ if(FURROW_FUZZ)
   return()
 endif()
 
-if(NOT FURROW_BUILD_TESTS)
+if(NOT FURROW_BUILD_TESTS OR FURROW_E2E_ONLY)  # the replay tests are unit tests
   return()
 endif()
 # The targets are compiled in two batches, each one source that #includes its targets with
