@@ -22,7 +22,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(build-essential cmake pkg-config libopencv-dev libeigen3-dev libceres-dev
-          libsuitesparse-dev libyaml-cpp-dev libgtest-dev libcli11-dev
+          libsuitesparse-dev libyaml-cpp-dev libgtest-dev libcli11-dev zlib1g-dev
           librosbag-storage-dev libroslz4-dev libsensor-msgs-dev libgeometry-msgs-dev
           libnav-msgs-dev libbz2-dev python3-ament-package)
 TEST_PACKAGES=(chromium)

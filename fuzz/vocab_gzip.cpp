@@ -1,5 +1,5 @@
-// Fuzz target: a gzip-compressed YAML vocabulary (vocab::ReadVocabulary of a .yml.gz file:
-// cv::FileStorage decompresses it), the form ../shared/data/vocab/dbow2_small_voc.yml.gz has.
+// Fuzz target: a gzip-compressed YAML vocabulary (vocab::ReadVocabulary of a .yml.gz file: zlib
+// inflates it), the form ../shared/data/vocab/dbow2_small_voc.yml.gz has.
 #include "furrow/core/errors.hpp"
 #include "furrow/vocab/io.hpp"
 #include "fuzz_support.hpp"

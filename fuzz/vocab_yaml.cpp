@@ -1,5 +1,5 @@
-// Fuzz target: the DBoW2/DBoW3 YAML vocabulary reader (vocab::ReadVocabulary of a .yml file,
-// through cv::FileStorage).
+// Fuzz target: the DBoW2/DBoW3 YAML and XML vocabulary reader (vocab::ReadVocabulary of a .yml
+// file: furrow's own YAML and OpenCV-XML parser, vocab/src/storage_text.hpp).
 #include "furrow/core/errors.hpp"
 #include "furrow/vocab/io.hpp"
 #include "fuzz_support.hpp"

@@ -11,10 +11,11 @@ furrow_library(furrow_vocab
     src/checksum.cpp
     src/binary_io.cpp
     src/text_io.cpp
+    src/storage_text.cpp
     src/yaml_io.cpp
     src/dbow3_io.cpp
     src/io.cpp
     src/large_vector.cpp
     src/stats.cpp
   PUBLIC_DEPS furrow_core
-  PRIVATE_DEPS opencv_core Threads::Threads)
+  PRIVATE_DEPS opencv_core Threads::Threads ZLIB::ZLIB)

@@ -1,6 +1,8 @@
 // DBoW2 YAML vocabularies: the shipped small ORB vocabulary from ../shared/data (skipped when
-// absent), our own writer's round trip, and malformed files with the key in the message.
+// absent), our own writer's round trip (YAML, XML, gzip), the block style, gzip streams, and
+// malformed files with the line and key in the message.
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -14,10 +16,36 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string SharedData(const std::string& rel) {
+fs::path SourceDir() {
   const char* src = std::getenv("FURROW_SOURCE_DIR");
-  const fs::path root = src != nullptr ? fs::path(src) : fs::current_path();
-  return (root / ".." / "shared" / "data" / rel).string();
+  return src != nullptr ? fs::path(src) : fs::current_path();
+}
+
+std::string SharedData(const std::string& rel) {
+  return (SourceDir() / ".." / "shared" / "data" / rel).string();
+}
+
+std::string FirstBytes(const std::string& path, std::size_t n) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes(n, '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(n));
+  bytes.resize(static_cast<std::size_t>(in.gcount()));
+  return bytes;
+}
+
+/// `text` as one gzip member.
+std::string Gzip(const std::string& text) {
+  z_stream z{};
+  EXPECT_EQ(deflateInit2(&z, 6, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
+  std::string out(deflateBound(&z, text.size()), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+  z.avail_in = static_cast<uInt>(text.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
 }
 
 class YamlTest : public ::testing::Test {
@@ -93,6 +121,70 @@ TEST_F(YamlTest, WriterRoundTrip) {
   EXPECT_EQ(ReadVocabulary(Write("ok.yml", Yaml())).WordCount(), 2U);
 }
 
+TEST_F(YamlTest, ReadsOpenCvXmlAndTheBlockStyle) {
+  const Vocabulary voc(test::SmallTree());
+  const std::string xml = dir_.File("small.xml");
+  WriteVocabulary(voc, xml, VocabFormat::kYaml);  // cv::FileStorage's XML
+  ASSERT_EQ(FirstBytes(xml, 5), "<?xml");
+  EXPECT_EQ(FormatBinary(ReadVocabulary(xml)), FormatBinary(voc));
+  // The same two-word file with every node a block mapping, as a YAML library writes it.
+  std::string block = Yaml();
+  for (const char* field : {"parentId", "weight", "descriptor", "nodeId"}) {
+    for (std::size_t at = block.find(std::string(", ") + field + ":"); at != std::string::npos;
+         at = block.find(std::string(", ") + field + ":", at)) {
+      block.replace(at, 2, "\n        ");
+    }
+  }
+  for (std::size_t at = block.find("{ "); at != std::string::npos; at = block.find("{ ", at))
+    block.erase(at, 2);
+  for (std::size_t at = block.find(" }"); at != std::string::npos; at = block.find(" }", at))
+    block.erase(at, 2);
+  for (const char* field : {"nodeId:", "parentId:", "weight:", "descriptor:", "wordId:"}) {
+    const std::string f(field);
+    for (std::size_t at = block.find(f); at != std::string::npos; at = block.find(f, at + 1))
+      block.insert(at + f.size(), " ");
+  }
+  ASSERT_NE(block.find("      - nodeId: 1\n        parentId: 0\n"), std::string::npos) << block;
+  EXPECT_EQ(FormatText(ReadVocabulary(Write("block.yml", block))),
+            FormatText(ReadVocabulary(Write("flow.yml", Yaml()))));
+}
+
+TEST_F(YamlTest, ReadsGzipMembersAndNamesDamagedStreams) {
+  const std::string text = Yaml();
+  const std::string one = Write("one.yml.gz", Gzip(text));
+  const std::string expected = FormatText(ReadVocabulary(Write("plain.yml", text)));
+  EXPECT_EQ(FormatText(ReadVocabulary(one)), expected);
+  // Two members, as `cat a.gz b.gz` makes: one text.
+  const std::size_t half = text.size() / 2;
+  EXPECT_EQ(FormatText(ReadVocabulary(
+                Write("two.yml.gz", Gzip(text.substr(0, half)) + Gzip(text.substr(half))))),
+            expected);
+  const std::string gz = Gzip(text);
+  EXPECT_NE(ErrorOf(gz.substr(0, gz.size() / 2)).find("bad.yml: the gzip stream ends early"),
+            std::string::npos)
+      << ErrorOf(gz.substr(0, gz.size() / 2));
+  EXPECT_NE(ErrorOf(gz + "junk").find("bad.yml: 4 bytes after the end of the gzip stream"),
+            std::string::npos);
+  std::string damaged = gz;
+  damaged[12] = static_cast<char>(damaged[12] ^ 0x5a);
+  EXPECT_NE(ErrorOf(damaged).find("bad.yml"), std::string::npos) << ErrorOf(damaged);
+  EXPECT_EQ(ErrorOf(damaged).find('\n'), std::string::npos);
+}
+
+TEST_F(YamlTest, TheFileThatHungOpenCvIsAnErrorWithItsLine) {
+  // Issue 19: cv::FileStorage never returned on this damaged DBoW2 file (a fuzz finding).
+  const std::string path =
+      (SourceDir() / "fuzz" / "regressions" / "vocab_yaml" / "opencv_parser_hang.yml").string();
+  ASSERT_TRUE(fs::exists(path)) << path;
+  try {
+    ReadVocabulary(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("opencv_parser_hang.yml:line "), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST_F(YamlTest, ReadsDbow3DescriptorStrings) {
   // DBoW3 writes the DBoW2 layout with "dbw3 TYPE COLS" before each descriptor's values.
   std::string dbow3 = Yaml();
@@ -149,7 +241,8 @@ TEST_F(YamlTest, NodesOfTheWrongKindNameTheFileNotAnOpenCvAssertion) {
   std::string text = Yaml();
   text.replace(text.find("      - { wordId:1, nodeId:2 }"), 30, "      - 7");
   const std::string scalar = ErrorOf(text);
-  EXPECT_NE(scalar.find("bad.yml:key vocabulary.words[1]: not a mapping"), std::string::npos)
+  EXPECT_NE(scalar.find("bad.yml:line 13, key vocabulary.words[1]: not a mapping"),
+            std::string::npos)
       << scalar;
   std::string nodes = Yaml();
   nodes.replace(nodes.find("{ nodeId:1"), 10, "12");

@@ -94,7 +94,7 @@ Vocabulary ReadVocabulary(const std::string& path, VocabFormat format) {
     case VocabFormat::kYaml:
       break;
   }
-  return ReadYamlVocabulary(path);
+  return ParseYamlVocabulary(ReadAll(path), path);
 }
 
 void WriteVocabulary(const Vocabulary& voc, const std::string& path, VocabFormat format) {
