@@ -116,7 +116,10 @@ function(furrow_test name)
   endif()
   set(props LABELS ${ARG_LABEL} PROCESSORS ${ARG_PROCESSORS}
             ENVIRONMENT "FURROW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
-  if(ARG_ONE_PROCESS)  # the tests share an expensive fixture: one CTest test runs them all
+  # Under the sanitizers each process costs ~0.25 s to start and to check for leaks at exit: one
+  # CTest test per executable there (the whole unit pass in ~50 s instead of ~125 s on 2 cores);
+  # the failing test's name is in the output.
+  if(ARG_ONE_PROCESS OR FURROW_SANITIZE)  # or the tests share a fixture too expensive per test
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(${name} PROPERTIES ${props})
   else()

@@ -126,6 +126,16 @@ const fs::path& StagedOutput::Path() {
   return staging_;
 }
 
+std::string StagedOutput::InOutputTerms(const std::string& message) const {
+  if (staging_.empty()) return message;
+  const std::string from = staging_.string(), to = dir_.string();
+  std::string out = message;
+  for (std::size_t at = out.find(from); at != std::string::npos;
+       at = out.find(from, at + to.size()))
+    out.replace(at, from.size(), to);
+  return out;
+}
+
 void StagedOutput::Commit() {
   InterruptGuard::ThrowIfInterrupted();
   Path();

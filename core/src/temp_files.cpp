@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 
 #include "furrow/core/atomic_file.hpp"
 #include "furrow/core/errors.hpp"
@@ -82,8 +83,10 @@ TempFileGuard::~TempFileGuard() {
   g_slots[slot_].state.store(0, std::memory_order_release);
 }
 
-void WriteFileAtomicGuarded(const std::string& path, const std::string& contents) {
-  const TempFileGuard guard(TempNameFor(path));
+namespace {
+
+/// Writes `contents` to the registered temporary of `path`; on failure removes it and throws.
+void WriteTemp(const TempFileGuard& guard, const std::string& path, const std::string& contents) {
   std::ofstream out(guard.path(), std::ios::binary | std::ios::trunc);
   if (!out) throw EnvironmentError(path + ": cannot write: " + std::strerror(errno));
   out << contents;
@@ -92,7 +95,30 @@ void WriteFileAtomicGuarded(const std::string& path, const std::string& contents
     std::remove(guard.path().c_str());
     throw EnvironmentError(path + ": write failed (disk full?)");
   }
+}
+
+}  // namespace
+
+void WriteFileAtomicGuarded(const std::string& path, const std::string& contents) {
+  const TempFileGuard guard(TempNameFor(path));
+  WriteTemp(guard, path, contents);
   CommitTempFile(guard.path(), path);
+}
+
+void WriteFilesAtomicGuarded(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::unique_ptr<TempFileGuard>> guards;
+  try {
+    for (const auto& [path, contents] : files) {
+      guards.push_back(std::make_unique<TempFileGuard>(TempNameFor(path)));
+      WriteTemp(*guards.back(), path, contents);
+    }
+  } catch (...) {
+    for (const auto& guard : guards)
+      std::remove(guard->path().c_str());
+    throw;
+  }
+  for (std::size_t i = 0; i < files.size(); ++i)
+    CommitTempFile(guards[i]->path(), files[i].first);
 }
 
 }  // namespace furrow

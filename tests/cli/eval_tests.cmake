@@ -22,6 +22,21 @@ furrow_cli_test(eval_tum_by_stamp 0 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
   ${EVAL_FIXTURES}/eval_late.tum --offset -49.99 --align none
   OUT "association by stamp.* 3 +1/0 ")
 
+# --json-out and --plot are both written or neither: an unwritable plot leaves no JSON.
+furrow_cli_test(eval_plot_unwritable_leaves_no_json 2 ARGS eval ${EVAL_FIXTURES}/eval_ref.tum
+  ${EVAL_FIXTURES}/eval_ref.tum --json-out ${CMAKE_CURRENT_BINARY_DIR}/eval_nojson.json
+  --plot /nonexistent-furrow/plot.svg ERR "plot.svg: cannot write" ERR_LINES 1
+  CLEAN ${CMAKE_CURRENT_BINARY_DIR}/eval_nojson.json NO_PATH ${CMAKE_CURRENT_BINARY_DIR}/eval_nojson.json)
+# A full disk while eval writes its two files: neither is left, nor a temporary.
+add_test(NAME cli.eval_write_error_leaves_nothing
+         COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow>
+                 "-DARGS=eval|${EVAL_FIXTURES}/eval_ref.tum|${EVAL_FIXTURES}/eval_ref.tum|--json-out|${CMAKE_CURRENT_BINARY_DIR}/eval_full/e.json|--plot|${CMAKE_CURRENT_BINARY_DIR}/eval_full/e.svg"
+                 -DLIMIT=8 "-DERR=eval_full/e.svg: write failed"
+                 -DNO_PATH=${CMAKE_CURRENT_BINARY_DIR}/eval_full/e.json
+                 -DPARENT=${CMAKE_CURRENT_BINARY_DIR}/eval_full
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_write_error.cmake
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.eval_write_error_leaves_nothing PROPERTIES LABELS unit)
 furrow_cli_test(eval_kitti_lengths_differ 2 ARGS eval ${EVAL_FIXTURES}/eval_ref.kitti
   ${EVAL_FIXTURES}/eval_short.kitti ERR "eval_short.kitti: holds 4 poses.*eval_ref.kitti holds 5"
   ERR_LINES 1)

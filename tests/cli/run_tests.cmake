@@ -16,6 +16,17 @@ add_test(NAME cli.run_make_broken_logs
 set_tests_properties(cli.run_make_broken_logs PROPERTIES LABELS unit FIXTURES_SETUP run_broken
                                                          FIXTURES_REQUIRED loops_tiny)
 
+# A full disk (a 4 KiB file-size limit) while the outputs are written: one line naming the file
+# in the output folder (not the staging folder), exit 2, no output folder, no staging folder.
+add_test(NAME cli.run_write_error_leaves_nothing
+         COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow>
+                 "-DARGS=run|${LOOPS_TINY}|-o|${RUN_OUT}/disk_full/out"
+                 -DLIMIT=8 "-DERR=disk_full/out/[a-z_.]+: write failed" -DNO_PATH=${RUN_OUT}/disk_full/out
+                 -DPARENT=${RUN_OUT}/disk_full -P ${CMAKE_CURRENT_SOURCE_DIR}/check_write_error.cmake
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.run_write_error_leaves_nothing PROPERTIES LABELS unit
+                                                                  FIXTURES_REQUIRED loops_tiny)
+
 # Bad input: one line on stderr, exit 2, and no output folder.
 furrow_cli_test(run_missing_log 2 ARGS run /nonexistent/furrow-log -o ${RUN_OUT}/missing_log
   ERR "/nonexistent/furrow-log" ERR_LINES 1 CLEAN ${RUN_OUT}/missing_log

@@ -47,6 +47,16 @@ TEST(StagedOutput, MovesEveryFileIntoANewFolderAtTheEnd) {
   EXPECT_EQ(CountStartingWith(tmp.path(), ".run.staging"), 0);
 }
 
+TEST(StagedOutput, ErrorsNameTheOutputFolderNotTheStagingFolder) {
+  const testing::TempDir tmp;
+  const fs::path out = tmp.path() / "run";
+  StagedOutput staged(out.string(), {"a.txt"});
+  EXPECT_EQ(staged.InOutputTerms("x: write failed"), "x: write failed");  // nothing staged yet
+  const std::string in_staging = (staged.Path() / "a.txt").string() + ": write failed (disk full?)";
+  EXPECT_EQ(staged.InOutputTerms(in_staging),
+            (out / "a.txt").string() + ": write failed (disk full?)");
+}
+
 TEST(StagedOutput, ReplacesAnEarlierRunAndRemovesItsFilesThisRunDoesNotWrite) {
   const testing::TempDir tmp;
   const fs::path out = tmp.path() / "run";

@@ -61,6 +61,22 @@ TEST_F(TempFilesTest, FailedWriteThrowsAndLeavesNothing) {
   EXPECT_TRUE(fs::is_directory(dir_ / "taken"));
 }
 
+TEST_F(TempFilesTest, AFileSetIsWrittenWholeOrNotAtAll) {
+  const std::string a = (dir_ / "a.json").string(), b = (dir_ / "b.svg").string();
+  WriteFilesAtomicGuarded({{a, "old a\n"}});
+  // The second file cannot be written: the first keeps its old contents, no temporary is left.
+  EXPECT_THROW(WriteFilesAtomicGuarded({{a, "new a\n"}, {(dir_ / "missing" / "b").string(), "b"}}),
+               EnvironmentError);
+  EXPECT_EQ(Contents(a), "old a\n");
+  EXPECT_EQ(Entries(), 1u);
+  WriteFilesAtomicGuarded({{a, "new a\n"}, {b, "b\n"}});
+  EXPECT_EQ(Contents(a), "new a\n");
+  EXPECT_EQ(Contents(b), "b\n");
+  EXPECT_EQ(Entries(), 2u);
+  WriteFilesAtomicGuarded({});
+  EXPECT_EQ(Entries(), 2u);
+}
+
 TEST_F(TempFilesTest, GuardsCanBeNestedAndReleased) {
   for (int round = 0; round < 3; ++round) {
     std::vector<std::unique_ptr<TempFileGuard>> guards;

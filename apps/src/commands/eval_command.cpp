@@ -213,8 +213,8 @@ std::string BaseName(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>& rows,
-               const std::string& plane) {
+/// The --plot SVG: the trajectories in `plane`, coloured by their error.
+std::string PlotSvg(const Input& ref, const std::vector<Row>& rows, const std::string& plane) {
   const std::array<int, 2> axes = PlaneAxes(plane, ref.trajectory);
   const auto project = [&](const Pose& p) {
     return Eigen::Vector2d(p.translation()[axes[0]], p.translation()[axes[1]]);
@@ -239,7 +239,7 @@ void WritePlot(const std::string& path, const Input& ref, const std::vector<Row>
       estimate.error_m.push_back(e.trans_m);
     plot.estimates.push_back(std::move(estimate));
   }
-  WriteFileAtomicGuarded(path, report::RenderTrajectoryPlot(plot));
+  return report::RenderTrajectoryPlot(plot);
 }
 
 void CheckArgs(const EvalArgs& args) {
@@ -267,8 +267,11 @@ int RunEval(const EvalArgs& args) {
     CheckResult(row.result, ref, est, row.config);
     rows.push_back(std::move(row));
   }
-  if (!args.json_out.empty()) WriteFileAtomicGuarded(args.json_out, JsonDocument(rows));
-  if (!args.plot.empty()) WritePlot(args.plot, ref, rows, args.plane);
+  // --json-out and --plot: both or neither (a plot that cannot be written leaves no JSON).
+  std::vector<std::pair<std::string, std::string>> files;
+  if (!args.json_out.empty()) files.emplace_back(args.json_out, JsonDocument(rows));
+  if (!args.plot.empty()) files.emplace_back(args.plot, PlotSvg(ref, rows, args.plane));
+  WriteFilesAtomicGuarded(files);
   if (args.json) {
     std::cout << JsonDocument(rows);
   } else {

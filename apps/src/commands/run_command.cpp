@@ -191,10 +191,21 @@ const std::vector<std::string>& RunOutputNames() {
   return names;
 }
 
+void WriteStaged(const fs::path& out, const slam::Pipeline& pipeline, const report::RunInfo& info);
+
 /// Writes the outputs into the staging folder and moves them into place (staged_output.hpp).
 void WriteOutputs(StagedOutput* staged, const slam::Pipeline& pipeline,
                   const report::RunInfo& info) {
   const fs::path out = staged->Path();
+  try {
+    WriteStaged(out, pipeline, info);
+  } catch (const EnvironmentError& e) {  // a full disk: name the file asked for, not the staging
+    throw EnvironmentError(staged->InOutputTerms(e.what()));
+  }
+  staged->Commit();
+}
+
+void WriteStaged(const fs::path& out, const slam::Pipeline& pipeline, const report::RunInfo& info) {
   datasets::WriteTrajectory(out / "trajectory_odometry.txt", pipeline.OdometryTrajectory(),
                             datasets::TrajectoryFormat::kTum);
   datasets::WriteTrajectory(out / "trajectory_loops.txt", pipeline.Trajectory(),
@@ -218,7 +229,6 @@ void WriteOutputs(StagedOutput* staged, const slam::Pipeline& pipeline,
   WriteFileAtomic(out / "run.yaml", report::RunYaml(info));
   WriteFileAtomic(out / "report.html", report::ReportHtml(pipeline, info));
   WriteFileAtomic(out / "metrics.json", report::MetricsJson(pipeline, info));
-  staged->Commit();
 }
 
 /// The run's targets; returns the exit code (0, or 3 with one line on stderr).

@@ -58,6 +58,9 @@ class StagedOutput {
 
   /// The staging folder (created on first call): write the outputs here, under their names.
   const std::filesystem::path& Path();
+  /// `message` (an error of a writer) with the staging folder's path replaced by the output
+  /// folder's, so that it names the file the user asked for.
+  std::string InOutputTerms(const std::string& message) const;
   /// Moves the staged files into the output folder and removes the earlier run's other files
   /// of `names`. Throws EnvironmentError (the output folder untouched) on failure; Interrupted
   /// when a signal came before the move.

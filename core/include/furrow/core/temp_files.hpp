@@ -9,6 +9,8 @@
 
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace furrow {
 
@@ -39,5 +41,10 @@ class TempFileGuard {
 /// exists: a write error (disk full) removes it and throws EnvironmentError naming `path`; a
 /// signal removes it; `path` itself is only ever the old file or the whole new one.
 void WriteFileAtomicGuarded(const std::string& path, const std::string& contents);
+
+/// Several files, all or none: every temporary is written first, and the files are put in place
+/// only when all of them are complete; a write error removes the temporaries and throws
+/// EnvironmentError naming the file, with no file of the set changed.
+void WriteFilesAtomicGuarded(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace furrow
