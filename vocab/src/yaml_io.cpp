@@ -154,6 +154,11 @@ LargeVector<char> Inflate(std::string_view bytes, const std::string& path) {
       throw InputError(path, "",
                        std::string("damaged gzip stream: ") + (z.msg ? z.msg : "zlib error"));
     }
+    if (avail_in == z.avail_in && avail_out == z.avail_out && size < out.size()) {
+      throw InputError(path, "",  // no progress with input and room: never loop on it
+                       used == bytes.size() ? "the gzip stream ends early (truncated file?)"
+                                            : "damaged gzip stream");
+    }
     if (used == bytes.size() && size < out.size()) {  // all input taken, room left, no end
       throw InputError(path, "", "the gzip stream ends early (truncated file?)");
     }
