@@ -14,7 +14,7 @@
 #                      (or the TARGETs named) SECONDS (default 60) over a copy of its seeds, plus
 #                      ../shared/data files as extra seeds when present; prints per target the
 #                      executions and findings (inputs in build-fuzz/fuzz-run/TARGET/findings/),
-#                      exit 1 on any finding
+#                      exit 1 on any finding; FURROW_FUZZ_RUNS=N stops each after N executions
 # Every build here is a unity build (-DFURROW_UNITY=ON: libraries and tests, 8 sources a batch),
 # about a fifth less time from scratch (267 s instead of about 330 s for Release on 2 cores).
 # Installing is idempotent: packages already present are not touched, and nothing is printed.
@@ -81,7 +81,7 @@ run_demo() {
 
 fuzz_max_len() {  # the largest input libFuzzer makes for a target, bytes
   case $1 in
-    rosbag | vocab_gzip) echo 65536 ;;
+    rosbag | bag_check | vocab_gzip) echo 65536 ;;
     image | vocab_*) echo 16384 ;;
     g2o | trajectory_* | times) echo 8192 ;;
     *) echo 4096 ;;
@@ -101,28 +101,32 @@ fuzz_shared_seeds() {  # files of ../shared/data that are extra seeds of a targe
     oxts) echo "$d/stereo/kitti_raw_2011_09_26/oxts/data/0000000003.txt" ;;
     image) echo "$d/stereo/kitti_pair/disparity.png" ;;
     vocab_gzip) echo "$d/vocab/dbow2_small_voc.yml.gz" ;;
-    rosbag) echo "$d/rosbag/evo_ROS_example.bag" ;;
+    rosbag | bag_check) echo "$d/rosbag/evo_ROS_example.bag" ;;
   esac
 }
 
 fuzz_one() {  # fuzz_one TARGET SECONDS: prints one line; returns 1 on a finding
-  local target=$1 seconds=$2 run="$FUZZ_DIR/fuzz-run/$1" f
+  local target=$1 seconds=$2 run="$FUZZ_DIR/fuzz-run/$1" f seeds=$1
+  [ "$target" = bag_check ] && seeds=rosbag  # the bag checker alone, on the bag reader's seeds
   rm -rf "$run"
   mkdir -p "$run/corpus" "$run/findings"
-  cp fuzz/corpus/"$target"/* "$run/corpus/"
-  for f in fuzz/regressions/"$target"/* $(fuzz_shared_seeds "$target"); do
+  cp fuzz/corpus/"$seeds"/* "$run/corpus/"
+  for f in fuzz/regressions/"$seeds"/* $(fuzz_shared_seeds "$target"); do
     [ -f "$f" ] && [ "${f%.pending}" = "$f" ] && cp "$f" "$run/corpus/"  # not known findings
   done
-  local rc=0 start=$SECONDS keep_going=()
+  local rc=0 start=$SECONDS options=()
   # FURROW_FUZZ_KEEP_GOING=1: run the whole time past findings (libFuzzer's fork mode), e.g. for
   # a target with known findings whose fix is pending.
   [ "${FURROW_FUZZ_KEEP_GOING:-0}" = 1 ] &&
-    keep_going=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+    options=(-fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
+  # FURROW_FUZZ_RUNS=N: stop after N executions (or SECONDS, whichever comes first), e.g. 1000000
+  # for the documented long run.
+  [ -n "${FURROW_FUZZ_RUNS:-}" ] && options+=(-runs="$FURROW_FUZZ_RUNS")
   # -close_fd_mask=2: the libraries' own stderr lines (libpng, OpenCV) are dropped; libFuzzer's
   # and the sanitizers' reports still reach the log.
   "$FUZZ_DIR/fuzz/furrow_fuzz_$target" -max_total_time="$seconds" -max_len="$(fuzz_max_len "$target")" \
     -timeout=10 -rss_limit_mb=2048 -close_fd_mask=2 -print_final_stats=1 \
-    -artifact_prefix="$run/findings/" "${keep_going[@]}" "$run/corpus" >"$run/log" 2>&1 || rc=$?
+    -artifact_prefix="$run/findings/" "${options[@]}" "$run/corpus" >"$run/log" 2>&1 || rc=$?
   local execs seconds_run=$((SECONDS - start)) findings
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$run/log" | tail -1)
   [ -z "$execs" ] && execs=$(sed -n 's/^#\([0-9]*\).*/\1/p' "$run/log" | tail -1)

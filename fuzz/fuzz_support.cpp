@@ -10,8 +10,24 @@ namespace furrow::fuzz {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+/// Where the per-input files go: /dev/shm (tmpfs) when there is one. On ext4, a file truncated
+/// and written again is flushed to the disk on close (auto_da_alloc), which made the file-based
+/// targets five times slower in /tmp. FURROW_FUZZ_TMPDIR overrides.
+fs::path TempBase() {
+  if (const char* dir = std::getenv("FURROW_FUZZ_TMPDIR"); dir != nullptr && *dir != '\0') {
+    return dir;
+  }
+  std::error_code ec;
+  if (fs::is_directory("/dev/shm", ec) && ::access("/dev/shm", W_OK) == 0) return "/dev/shm";
+  return fs::temp_directory_path();
+}
+
+}  // namespace
+
 TempFolder::TempFolder(const std::string& tag)
-    : path_(fs::temp_directory_path() /
+    : path_(TempBase() /
             ("furrow-fuzz-" + tag + "-" + std::to_string(static_cast<long>(getpid())))) {
   std::error_code ec;
   fs::create_directories(path_, ec);

@@ -16,7 +16,8 @@ inline std::string_view Input(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
 }
 
-/// A folder of this process, <temp>/furrow-fuzz-<tag>-<pid>, created on construction and removed
+/// A folder of this process, <base>/furrow-fuzz-<tag>-<pid> (base: /dev/shm when present, see
+/// fuzz_support.cpp), created on construction and removed
 /// with its contents on destruction. A target keeps one for the whole run (a function-local
 /// static), so that each input costs one file write, not a folder.
 class TempFolder {
