@@ -85,16 +85,10 @@ if(FURROW_HAVE_ROSBAG)
   target_link_libraries(furrow_fuzz_replay PRIVATE furrow_rosbag_deps)
 endif()
 furrow_test_settings(furrow_fuzz_replay)
-# The bag reader's mutants reached its findings within seconds before the bag checker
-# (datasets/src/bag/bag_check.cpp); they are regressions now and pass, and 5 s of mutations pass
-# in Release (2302 bag mutants, 875329 CameraInfo mutants, seed 3). Until a run under ASan has
-# confirmed the same, these two targets replay their inputs only in CI.
-set(replay_only rosbag camera_info)
+# Every target replays its seeds and regressions, then 1 s of mutations (CI time). The bag
+# targets' findings (before the bag checker, datasets/src/bag/bag_check.cpp) pass under ASan now:
+# 60 s of CameraInfo mutants (3.2 million) and 120 s of bag mutants (19841), seed 3.
 foreach(target IN LISTS FURROW_FUZZ_TARGETS)
-  set(mutate_s 1)
-  if(target IN_LIST replay_only)
-    set(mutate_s 0)
-  endif()
   set(seeds ${target})
   if(target STREQUAL "bag_check")  # the checker alone, on the bag reader's inputs
     set(seeds rosbag)
@@ -104,7 +98,7 @@ foreach(target IN LISTS FURROW_FUZZ_TARGETS)
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${seeds})
   endif()
   add_test(NAME fuzz_${target}
-           COMMAND furrow_fuzz_replay ${target} ${inputs} --mutate-s ${mutate_s} --seed 1
+           COMMAND furrow_fuzz_replay ${target} ${inputs} --mutate-s 1 --seed 1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # A hang is a finding too: fail it in a minute rather than at CTest's 25.
   set_tests_properties(fuzz_${target} PROPERTIES LABELS unit TIMEOUT 60)
