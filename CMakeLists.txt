@@ -5,7 +5,7 @@ option(FURROW_BUILD_TESTS "Build the unit and end-to-end tests" ON)
 option(FURROW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FURROW_BUILD_BENCH "Build the benchmark programs of bench/" ON)
 # The test pass of ./furrow.sh runs the e2e label in Release and the unit label under the
-# sanitizers: its Release build need not compile the unit tests (a quarter of CI time).
+# sanitizers: its Release build need not compile the unit tests (~90 s of CI on 2 cores).
 option(FURROW_E2E_ONLY "Build and register only the tests labelled e2e" OFF)
 # libFuzzer targets of fuzz/ (clang only; ./furrow.sh fuzz). Without it the same targets are
 # unit tests through our own driver (fuzz/replay_main.cpp).

@@ -93,13 +93,13 @@ function(furrow_test name)
   if(NOT ARG_PROCESSORS)
     set(ARG_PROCESSORS 1)
   endif()
-  set(skip_e2e FALSE)  # built only on request, no tests registered
+  set(skip_build FALSE)  # built only on request, no tests registered
   if(FURROW_SANITIZE AND ARG_LABEL STREQUAL "e2e")
-    set(skip_e2e TRUE)
+    set(skip_build TRUE)
   elseif(FURROW_E2E_ONLY AND NOT ARG_LABEL STREQUAL "e2e")
-    set(skip_e2e TRUE)
+    set(skip_build TRUE)
   endif()
-  if(skip_e2e)
+  if(skip_build)
     add_executable(${name} EXCLUDE_FROM_ALL ${ARG_SOURCES})
   else()
     add_executable(${name} ${ARG_SOURCES})
@@ -111,14 +111,14 @@ function(furrow_test name)
   if(FURROW_UNITY)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
-  if(skip_e2e)
+  if(skip_build)
     return()
   endif()
   set(props LABELS ${ARG_LABEL} PROCESSORS ${ARG_PROCESSORS}
             ENVIRONMENT "FURROW_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
   # Under the sanitizers each process costs ~0.25 s to start and to check for leaks at exit: one
-  # CTest test per executable there (the whole unit pass in ~50 s instead of ~125 s on 2 cores);
-  # the failing test's name is in the output.
+  # CTest test per executable there (the ASan unit pass of CI took 114 s instead of 171 s on 2
+  # cores); the failing test's name is in the output.
   if(ARG_ONE_PROCESS OR FURROW_SANITIZE)  # or the tests share a fixture too expensive per test
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
     set_tests_properties(${name} PROPERTIES ${props})

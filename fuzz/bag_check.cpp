@@ -1,8 +1,8 @@
 // Fuzz target: furrow's own ROS1 bag checker alone (bag::CheckBag, datasets/src/bag/bag_check.cpp),
 // which walks every record of a bag before rosbag_storage may open it. The rosbag target runs it
-// too, but rosbag_storage loads its plugins on every open (dlopen, ~20 ms); alone the checker
-// takes a hundred times more inputs a second. Seeds: the rosbag target's (corpus/rosbag and
-// regressions/rosbag).
+// too, but rosbag_storage loads its plugin on every open (dlopen and dlclose); alone the checker
+// takes more than ten times as many inputs a second (2,800 against 215 under ASan). Seeds: the
+// rosbag target's (corpus/rosbag and regressions/rosbag).
 #include "bag/bag_check.hpp"
 #include "furrow/core/errors.hpp"
 #include "fuzz_support.hpp"

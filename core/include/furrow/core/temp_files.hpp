@@ -44,7 +44,8 @@ void WriteFileAtomicGuarded(const std::string& path, const std::string& contents
 
 /// Several files, all or none: every temporary is written first, and the files are put in place
 /// only when all of them are complete; a write error removes the temporaries and throws
-/// EnvironmentError naming the file, with no file of the set changed.
+/// EnvironmentError naming the file, with no file of the set changed. At most kMaxTempFiles files
+/// (the renames, after every write succeeded, can only fail with the file system itself).
 void WriteFilesAtomicGuarded(const std::vector<std::pair<std::string, std::string>>& files);
 
 }  // namespace furrow
