@@ -49,9 +49,11 @@ furrow_cli_test(pgo_ok 0 ARGS pgo tests/cli/pgo_ok.g2o -o ${CMAKE_CURRENT_BINARY
   OUT "3 vertices, 3 edges" ERR_LINES 0 FILES ${CMAKE_CURRENT_BINARY_DIR}/pgo_ok_out.g2o)
 # A write error (a file-size limit, as a full disk) leaves neither the output nor a temporary.
 if(EXISTS ${POSE_GRAPHS}/tinyGrid3D.g2o)
+  set(limited ${CMAKE_CURRENT_BINARY_DIR}/pgo_limited)
   add_test(NAME cli.pgo_write_error_leaves_nothing
            COMMAND ${CMAKE_COMMAND} -DFURROW=$<TARGET_FILE:furrow>
-                   -DGRAPH=${POSE_GRAPHS}/tinyGrid3D.g2o -DOUT=${CMAKE_CURRENT_BINARY_DIR}/pgo_limited
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pgo_write_error.cmake)
+                   "-DARGS=pgo|${POSE_GRAPHS}/tinyGrid3D.g2o|-o|${limited}/out.g2o" -DLIMIT=1
+                   "-DERR=out\\.g2o: write failed" -DNO_PATH=${limited}/out.g2o -DPARENT=${limited}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_write_error.cmake)
   set_tests_properties(cli.pgo_write_error_leaves_nothing PROPERTIES LABELS unit)
 endif()
